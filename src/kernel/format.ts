@@ -1,0 +1,22 @@
+/** Numbers as a message to a student shows them: whole numbers plainly, others to 6 digits. */
+export function formatNumber(x: unknown): string {
+  if (typeof x !== "number") return x === undefined ? "nothing" : JSON.stringify(x) ?? String(x);
+  if (Number.isNaN(x)) return "NaN";
+  if (x === Infinity) return "infinity";
+  if (x === -Infinity) return "minus infinity";
+  if (Number.isInteger(x)) return String(x);
+  return String(Number(x.toPrecision(6)));
+}
+
+/** "once", "twice", "3 times". */
+export function formatTimes(count: number): string {
+  if (count === 1) return "once";
+  if (count === 2) return "twice";
+  return `${count} times`;
+}
+
+/** x as `formatNumber` writes it, but with every digit when that would read like one of `others`. */
+export function formatApart(x: number, others: readonly number[]): string {
+  const short = formatNumber(x);
+  return others.some((o) => o !== x && formatNumber(o) === short) ? String(x) : short;
+}

@@ -1,0 +1,18 @@
+/**
+ * The spline kernel: pure functions on B-splines in the lecture's convention (end multiplicity
+ * D, n = m - D + 1 control points). No DOM, no D3, no KaTeX. This file is its public surface.
+ */
+export type { Point, Spline } from "./types.js";
+export { SplineError, type SplineErrorCode } from "./errors.js";
+export { checkKnots, knotRuns, multiplicity, type KnotProblem, type KnotProblemCode, type KnotRun } from "./knots.js";
+export { breakpoints, distinctKnots, type Breakpoint } from "./breakpoints.js";
+export { dimension, countDimension, monomialDerivativeRow, type DimensionCount, type Piece, type Junction, type Relation } from "./dimension.js";
+export { greville } from "./greville.js";
+export { insertKnot, type Insertion, type InsertionWeight } from "./insert.js";
+export { evaluate } from "./evaluate.js";
+export { evaluateMany } from "./evaluateMany.js";
+export { evaluateByInsertion, type InsertionEvaluation } from "./evaluateByInsertion.js";
+export { derivativeAt } from "./derivative.js";
+export { basis } from "./basis.js";
+export { toBezier, decouple, type BezierSegment, type Decoupling } from "./bezier.js";
+export { deCasteljau, type DeCasteljau } from "./deCasteljau.js";
