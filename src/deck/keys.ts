@@ -1,0 +1,71 @@
+/** The deck's keys, as reveal.js and Slidev users expect them. Pure: no DOM. */
+export type DeckAction =
+  | "next"
+  | "previous"
+  | "first"
+  | "last"
+  | "fullscreen"
+  | "contents"
+  | "close"
+  | "goto"
+  | "help";
+
+export interface KeyLike {
+  key: string;
+  shiftKey: boolean;
+  ctrlKey: boolean;
+  metaKey: boolean;
+  altKey: boolean;
+}
+
+/** The action of a key press, or null for keys the deck leaves alone. */
+export function actionOf(e: KeyLike): DeckAction | null {
+  if (e.ctrlKey || e.metaKey || e.altKey) return null;
+  switch (e.key) {
+    case "ArrowRight":
+    case "PageDown":
+    case "n":
+    case "N":
+      return "next";
+    case " ":
+    case "Spacebar":
+      return e.shiftKey ? "previous" : "next";
+    case "ArrowLeft":
+    case "PageUp":
+    case "p":
+    case "P":
+      return "previous";
+    case "Home":
+      return "first";
+    case "End":
+      return "last";
+    case "f":
+    case "F":
+      return "fullscreen";
+    case "o":
+    case "O":
+      return "contents";
+    case "Escape":
+      return "close";
+    case "g":
+    case "G":
+      return "goto";
+    case "?":
+      return "help";
+    default:
+      return null;
+  }
+}
+
+/** The keys, as the help card lists them. */
+export const KEY_HELP: readonly [string, string][] = [
+  ["→  Space  Page Down  N", "next step, then next slide"],
+  ["←  Shift+Space  Page Up  P", "previous step, then previous slide"],
+  ["Home  End", "first, last slide"],
+  ["O", "contents (type to filter, Enter to go)"],
+  ["G", "go to a slide by number"],
+  ["F", "full screen"],
+  ["Esc", "close what is open; contents otherwise"],
+  ["?", "this help"],
+  ["Tab, then arrows", "move a control point (Shift: bigger moves)"],
+];

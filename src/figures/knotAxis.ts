@@ -1,0 +1,107 @@
+import type { ScaleLinear } from "d3-scale";
+import { breakpoints, greville, knotRuns } from "../kernel/index.js";
+import { formatFraction } from "./fraction.js";
+import { r2, type G } from "./frame.js";
+
+export interface KnotAxisOptions {
+  x: ScaleLinear<number, number>;
+  /** Pixel height of the axis line. */
+  baseline: number;
+  /** Show the Greville abscissae below the axis. */
+  greville?: boolean;
+  /** Label each interior breakpoint with its defect and continuity. */
+  defects?: boolean;
+  /** Called with the parameter clicked on the axis (for inserting knots). */
+  onPick?(t: number): void;
+}
+
+/**
+ * A knot axis: each distinct knot as a stack of dots, one per occurrence, its value below as an
+ * exact fraction where it is one; optionally the Greville abscissae and each breakpoint's defect.
+ */
+export interface KnotAxis {
+  draw(knots: readonly number[], degree: number): void;
+}
+
+export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
+  const y = o.baseline;
+  const line = g.append("line").attr("class", "knot-axis-line");
+  const hit = g.append("rect").attr("class", "knot-axis-hit").attr("fill", "transparent");
+  const stacks = g.append("g").attr("class", "knot-stacks");
+  const marks = g.append("g").attr("class", "greville-marks");
+  if (o.onPick !== undefined) {
+    const pick = o.onPick;
+    hit.style("cursor", "copy").on("click", function (event: MouseEvent) {
+      const svg = (this as SVGRectElement).ownerSVGElement!;
+      const m = svg.getScreenCTM();
+      if (m === null) return;
+      const pt = new DOMPoint(event.clientX, event.clientY).matrixTransform(m.inverse());
+      pick(o.x.invert(pt.x));
+    });
+  }
+  return {
+    draw(knots, degree) {
+      const runs = knotRuns(knots);
+      const a = runs[0]!.value;
+      const b = runs[runs.length - 1]!.value;
+      line.attr("x1", r2(o.x(a))).attr("x2", r2(o.x(b))).attr("y1", y).attr("y2", y);
+      hit.attr("x", r2(o.x(a))).attr("width", r2(o.x(b) - o.x(a))).attr("y", y - 40).attr("height", 56);
+      const defects = new Map(breakpoints(knots, degree).map((bp) => [bp.value, bp]));
+      const stack = stacks
+        .selectAll<SVGGElement, (typeof runs)[number]>("g.knot")
+        .data(runs, (r) => String(r.value))
+        .join((enter) => {
+          const e = enter.append("g").attr("class", "knot");
+          e.append("text").attr("class", "knot-value");
+          e.append("text").attr("class", "knot-defect");
+          return e;
+        })
+        .attr("transform", (r) => `translate(${r2(o.x(r.value))},${y})`)
+        .attr("aria-label", (r) => `knot ${formatFraction(r.value)}, multiplicity ${r.multiplicity}`);
+      stack
+        .selectAll<SVGCircleElement, number>("circle")
+        .data((r) => Array.from({ length: r.multiplicity }, (_, i) => i))
+        .join("circle")
+        .attr("class", "knot-dot")
+        .attr("r", 5)
+        .attr("cx", 0)
+        .attr("cy", (i) => -9 - i * 12);
+      stack.select("text.knot-value").attr("y", 20).attr("text-anchor", "middle").text((r) => formatFraction(r.value));
+      stack
+        .select("text.knot-defect")
+        .attr("y", 38)
+        .attr("text-anchor", "middle")
+        .text((r) => {
+          const bp = defects.get(r.value);
+          return o.defects === true && bp !== undefined ? `d=${bp.defect}, C${sup(bp.continuity)}` : "";
+        });
+      const xi = o.greville === true ? greville(knots, degree) : [];
+      const tri = marks
+        .selectAll<SVGGElement, number>("g.greville")
+        .data(xi)
+        .join((enter) => {
+          const e = enter.append("g").attr("class", "greville");
+          e.append("path").attr("d", "M0,0 L-5,9 L5,9 Z");
+          e.append("text").attr("y", 24).attr("text-anchor", "middle");
+          return e;
+        })
+        .attr("transform", (v) => `translate(${r2(o.x(v))},${y + 26})`);
+      tri.select("text").text((v, i) => `ξ${sub(i + 1)}=${formatFraction(v)}`);
+    },
+  };
+}
+
+const SUB = "₀₁₂₃₄₅₆₇₈₉";
+const SUP = "⁰¹²³⁴⁵⁶⁷⁸⁹";
+export function sup(n: number): string {
+  return String(n)
+    .split("")
+    .map((d) => SUP[Number(d)] ?? d)
+    .join("");
+}
+export function sub(n: number): string {
+  return String(n)
+    .split("")
+    .map((d) => SUB[Number(d)] ?? d)
+    .join("");
+}

@@ -1,0 +1,32 @@
+import katex from "katex";
+
+/** TeX as KaTeX HTML (with MathML for screen readers). */
+export function tex(source: string, display = false): string {
+  return katex.renderToString(source, { displayMode: display, throwOnError: false, output: "htmlAndMathml" });
+}
+
+/** An element holding rendered TeX. */
+export function texElement(source: string, display = false, tag: keyof HTMLElementTagNameMap = "span"): HTMLElement {
+  const el = document.createElement(tag);
+  el.innerHTML = tex(source, display);
+  return el;
+}
+
+/**
+ * Prose with inline math between $...$, rendered into an element. The prose is text (never HTML);
+ * only the math is KaTeX's markup.
+ */
+export function prose(text: string, tag: keyof HTMLElementTagNameMap = "p"): HTMLElement {
+  const el = document.createElement(tag);
+  const parts = text.split(/(\$[^$]+\$)/);
+  for (const part of parts) {
+    if (part.startsWith("$") && part.endsWith("$") && part.length > 2) {
+      const span = document.createElement("span");
+      span.innerHTML = tex(part.slice(1, -1));
+      el.append(span);
+    } else if (part !== "") {
+      el.append(document.createTextNode(part));
+    }
+  }
+  return el;
+}
