@@ -78,7 +78,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
       <button type="button" class="dialog-close">Close</button>
     </dialog>
     <dialog class="goto-dialog" aria-labelledby="goto-title">
-      <form method="dialog">
+      <form method="dialog" novalidate>
         <h2 id="goto-title">Go to slide</h2>
         <label for="goto-number">Slide number (1 to ${total})</label>
         <input id="goto-number" type="number" min="1" max="${total}" step="1" required>
@@ -104,6 +104,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
     b.type = "button";
     b.textContent = s.title;
     b.dataset.slide = String(i + 1);
+    b.dataset.steps = String(s.steps.length);
     b.addEventListener("click", () => {
       contents.close();
       goTo(i + 1, 0);

@@ -12,12 +12,14 @@ import type { Spline } from "./types.js";
  * It decouples the spline into its Bezier pieces once (the lecture's "Decoupling", O(n D^3)),
  * writes each in powers of its local parameter, and then costs D multiply-adds per coordinate and
  * point. Sorted parameters walk from piece to piece; unsorted ones fall back to a binary search.
+ * Above degree POWER_FORM_MAX_DEGREE the power form loses digits (its coefficients grow like
+ * binomials and cancel), so those pieces are evaluated by de Casteljau on their Bezier points.
  */
 export function evaluateMany(spline: Spline, ts: ArrayLike<number>, into?: Float64Array): Float64Array {
   const prep = prepare(spline);
   const pieces = prep.pieces ?? (prep.pieces = powerPieces(prep));
   const { degree: p, dim, a, b } = prep;
-  const { count, start, end, scale, coef } = pieces;
+  const { count, start, end, scale, coef, power } = pieces;
   const N = ts.length;
   if (into !== undefined && into.length < N * dim) {
     throw new SplineError("invalid-spline", `The output array holds ${into.length} numbers; ${N} points of dimension ${dim} need ${N * dim}.`);
@@ -38,7 +40,8 @@ export function evaluateMany(spline: Spline, ts: ArrayLike<number>, into?: Float
     do {
       const u = (t - st) * sc;
       const o = i * dim;
-      if (dim === 2) {
+      if (!power) deCasteljauInto(coef, base, p, dim, u, out, o);
+      else if (dim === 2) {
         // The plane, the common case: both coordinates in one pass of Horner's rule.
         let k = base + 2 * p;
         let x = coef[k]!;
@@ -64,6 +67,24 @@ export function evaluateMany(spline: Spline, ts: ArrayLike<number>, into?: Float
     } while (t >= st && t < hi && t <= b);
   }
   return out;
+}
+
+/** Above this degree evaluateMany uses de Casteljau, not the power form (see the tests' fixtures). */
+export const POWER_FORM_MAX_DEGREE = 6;
+
+let scratch = new Float64Array(64);
+
+/** de Casteljau on the Bezier points at points[base ..], written to out[o ..]. */
+function deCasteljauInto(points: Float64Array, base: number, p: number, dim: number, u: number, out: Float64Array, o: number): void {
+  const size = (p + 1) * dim;
+  if (scratch.length < size) scratch = new Float64Array(2 * size);
+  const d = scratch;
+  for (let j = 0; j < size; j++) d[j] = points[base + j]!;
+  const v = 1 - u;
+  for (let r = 1; r <= p; r++) {
+    for (let j = 0; j <= (p - r) * dim + dim - 1; j++) d[j] = v * d[j]! + u * d[j + dim]!;
+  }
+  for (let c = 0; c < dim; c++) out[o + c] = d[c]!;
 }
 
 /** The last piece whose start is <= t. */
@@ -101,6 +122,13 @@ for (let n = 0; n <= 32; n++) {
 function powerPieces(prep: Prepared): PowerPieces {
   const { degree: p, dim } = prep;
   const bz = bezierPoints(prep);
+  if (p > POWER_FORM_MAX_DEGREE) {
+    const scale = bz.start.map((a, s) => {
+      const inverse = 1 / (bz.end[s]! - a);
+      return Number.isFinite(inverse) ? inverse : 0;
+    });
+    return { count: bz.count, start: bz.start, end: bz.end, scale, coef: bz.points, power: false };
+  }
   const stride = (p + 1) * dim;
   const coef = new Float64Array(bz.count * stride);
   const scale = new Float64Array(bz.count);
@@ -121,7 +149,7 @@ function powerPieces(prep: Prepared): PowerPieces {
       }
     }
   }
-  return { count: bz.count, start: bz.start, end: bz.end, scale, coef };
+  return { count: bz.count, start: bz.start, end: bz.end, scale, coef, power: true };
 }
 
 function binomialOf(n: number, k: number): number {

@@ -25,8 +25,12 @@ export interface Prepared {
   pieces?: PowerPieces;
 }
 
-/** Bezier pieces in power form: segment s is sum_j coef[s][j] u^j with u = (t - start[s]) * scale[s]. */
+/**
+ * Bezier pieces: with power, segment s is sum_j coef[s][j] u^j with u = (t - start[s]) * scale[s];
+ * without, coef holds each segment's D + 1 Bezier points, for de Casteljau.
+ */
 export interface PowerPieces {
+  readonly power: boolean;
   readonly count: number;
   readonly start: Float64Array;
   readonly end: Float64Array;

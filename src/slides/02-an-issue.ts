@@ -4,7 +4,7 @@ import { curveLayer } from "../figures/curve.js";
 import { frame, r2 } from "../figures/frame.js";
 import { tween } from "../figures/motion.js";
 import type { SlideSpec } from "../deck/types.js";
-import { deCasteljau, evaluateMany, type Spline } from "../kernel/index.js";
+import { basis, deCasteljau, evaluateMany, type Spline } from "../kernel/index.js";
 import { columns, decodePoints, encodePoints, para, reveal, toolbar } from "./layout.js";
 
 /** A long curve with many convolutions: the lecture's picture, as control points. */
@@ -208,12 +208,15 @@ export const anIssue: SlideSpec = {
       const a = evaluateMany(bezierSpline(base), ts);
       const b = evaluateMany(bezierSpline(visible), ts);
       let changed = 0;
-      for (let i = 0; i <= SAMPLES; i++) if (Math.hypot(a[2 * i]! - b[2 * i]!, a[2 * i + 1]! - b[2 * i + 1]!) > 1e-9) changed++;
+      for (let i = 0; i <= SAMPLES; i++) if (Math.hypot(a[2 * i]! - b[2 * i]!, a[2 * i + 1]! - b[2 * i + 1]!) > 1e-12) changed++;
+      // Where the moved point's basis function is positive, the point pulls on the curve.
+      const spline = bezierSpline(visible);
+      const reach = ts.filter((t) => basis(spline.knots, spline.degree, t)[which]! > 0).length;
       ghost.attr("d", ts.map((_, i) => `${i === 0 ? "M" : "L"}${r2(f.x(a[2 * i]!))},${r2(f.y(a[2 * i + 1]!))}`).join(""));
       pull.replaceChildren(
         changed === 0
           ? "Drag any control point: the dashed curve will keep where the curve was."
-          : `Moving control point ${which + 1} moved ${changed} of the ${SAMPLES + 1} points drawn; ${SAMPLES + 1 - changed} stayed put. The dashed curve is where the curve was. Drag another.`,
+          : `Control point ${which + 1} pulls on ${reach} of the ${SAMPLES + 1} points drawn (its basis function is positive there), so moving it moved them all; ${changed} by more than 10⁻¹². The dashed curve is where the curve was. Drag another.`,
       );
     }
 

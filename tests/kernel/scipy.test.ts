@@ -33,8 +33,8 @@ interface Case {
 const cases = fixtures.cases as unknown as Case[];
 
 describe("the kernel agrees with scipy.interpolate to 1e-12", () => {
-  it("has fixtures for degrees 1 to 5 in dimensions 1, 2 and 3", () => {
-    expect(new Set(cases.map((c) => c.degree))).toEqual(new Set([1, 2, 3, 4, 5]));
+  it("has fixtures for degrees 1 to 5 in dimensions 1, 2 and 3, and high degrees up to 12", () => {
+    expect(new Set(cases.map((c) => c.degree))).toEqual(new Set([1, 2, 3, 4, 5, 6, 8, 10, 12]));
     expect(new Set(cases.map((c) => c.points[0]!.length))).toEqual(new Set([1, 2, 3]));
   });
 

@@ -1,0 +1,81 @@
+import { mkdirSync } from "node:fs";
+import { resolve } from "node:path";
+import { chromium, type Browser, type BrowserContextOptions, type Page } from "playwright-core";
+import { afterAll, beforeAll, inject } from "vitest";
+
+/** Where the tests save screenshots of what they saw (not committed: look at them). */
+export const SHOTS = resolve(import.meta.dirname, "../../test-results/screenshots");
+mkdirSync(SHOTS, { recursive: true });
+
+export const deckUrl = (path = ""): string => `${inject("deckOrigin")}${inject("subPath")}${path}`;
+
+export interface Opened {
+  page: Page;
+  /** Console errors and uncaught exceptions seen so far. */
+  errors: string[];
+}
+
+let browser: Browser;
+
+/** Connects this test file to the shared Chromium. */
+export function useBrowser(): { open(url: string, options?: BrowserContextOptions & { motion?: boolean }): Promise<Opened> } {
+  beforeAll(async () => {
+    browser = await chromium.connect(inject("wsEndpoint"));
+  });
+  afterAll(async () => {
+    await browser?.close();
+  });
+  return {
+    async open(url, options = {}) {
+      const { motion = false, ...contextOptions } = options;
+      const context = await browser.newContext({ viewport: { width: 1280, height: 764 }, reducedMotion: motion ? "no-preference" : "reduce", ...contextOptions });
+      const page = await context.newPage();
+      const errors: string[] = [];
+      page.on("console", (m) => {
+        if (m.type() === "error") errors.push(m.text());
+      });
+      page.on("pageerror", (e) => errors.push(String(e)));
+      await page.goto(url);
+      await page.waitForSelector("[data-ready=true]", { state: "attached" });
+      return { page, errors };
+    },
+  };
+}
+
+/** The slide on screen: its title, and the step the deck says it is at. */
+export async function onScreen(page: Page): Promise<{ title: string; slide: number; step: number }> {
+  const title = await page.locator("section.slide:not([hidden]) h2").innerText();
+  const slide = Number(await page.locator(".deck").getAttribute("data-slide"));
+  const step = Number(await page.locator(".deck").getAttribute("data-step"));
+  return { title, slide, step };
+}
+
+/** The deck's slide titles and step counts, read from the contents and each slide's controls. */
+export async function deckShape(page: Page): Promise<{ title: string; steps: number }[]> {
+  return page.evaluate(() =>
+    [...document.querySelectorAll<HTMLButtonElement>(".contents-list button")].map((b) => ({ title: b.textContent ?? "", steps: Number(b.dataset.steps) })),
+  );
+}
+
+/**
+ * The visible slide as canonical text: each element with its attributes sorted and numbers rounded
+ * to 0.1, so that two ways of reaching one state can be compared.
+ */
+export async function visibleMarkup(page: Page): Promise<string> {
+  await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
+  return page.evaluate(() => {
+    const round = (s: string) => s.replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10));
+    const walk = (n: Node): string => {
+      if (n.nodeType === Node.TEXT_NODE) return round(n.textContent ?? "");
+      if (!(n instanceof Element)) return "";
+      const attrs = [...n.attributes]
+        .filter((a) => a.name !== "style" || n.closest("svg") === null)
+        .filter((a) => !(a.name === "class" && a.value.split(/\s+/).every((c) => c === "" || c === "current")))
+        .map((a) => `${a.name}="${round(a.name === "class" ? a.value.split(/\s+/).filter((c) => c !== "current").sort().join(" ") : a.value)}"`)
+        .sort()
+        .join(" ");
+      return `<${n.tagName.toLowerCase()} ${attrs}>${[...n.childNodes].map(walk).join("")}</${n.tagName.toLowerCase()}>`;
+    };
+    return walk(document.querySelector("section.slide:not([hidden])")!);
+  });
+}

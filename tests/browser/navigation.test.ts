@@ -1,0 +1,183 @@
+import { describe, expect, it } from "vitest";
+import { deckShape, deckUrl, onScreen, SHOTS, useBrowser, visibleMarkup } from "./harness.js";
+
+const { open } = useBrowser();
+
+describe("the deck in a real browser, served from a sub-path", () => {
+  it("reaches every slide and step with the keyboard alone, in order, with no console error", async () => {
+    const { page, errors } = await open(deckUrl("index.html"));
+    const shape = await deckShape(page);
+    expect(shape.length).toBeGreaterThanOrEqual(3);
+    const seen: string[] = [];
+    for (const [i, slide] of shape.entries()) {
+      for (let step = 0; step <= slide.steps; step++) {
+        const now = await onScreen(page);
+        expect(now).toEqual({ title: slide.title, slide: i + 1, step });
+        expect(page.url()).toMatch(new RegExp(`#/${i + 1}${step > 0 ? `/${step}` : ""}$`));
+        seen.push(`${now.slide}/${now.step}`);
+        await page.keyboard.press(step % 2 === 0 ? "ArrowRight" : "Space");
+      }
+    }
+    // Past the end nothing changes; going back with Left walks the same way in reverse.
+    expect(await onScreen(page)).toMatchObject({ slide: shape.length, step: shape[shape.length - 1]!.steps });
+    for (let k = seen.length - 1; k > 0; k--) {
+      await page.keyboard.press(k % 2 === 0 ? "ArrowLeft" : "PageUp");
+      const now = await onScreen(page);
+      expect(`${now.slide}/${now.step}`).toBe(seen[k - 1]);
+    }
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("opens every slide and step from a deep link exactly as stepping there shows it", async () => {
+    const stepping = await open(deckUrl("index.html#/1"));
+    const shape = await deckShape(stepping.page);
+    const linked = await open(deckUrl("index.html#/1"));
+    for (const [i, slide] of shape.entries()) {
+      for (let step = 0; step <= slide.steps; step++) {
+        await linked.page.goto(deckUrl(`index.html#/${i + 1}/${step}`));
+        await linked.page.reload();
+        await linked.page.waitForSelector("[data-ready=true]", { state: "attached" });
+        expect(await onScreen(linked.page)).toEqual({ title: slide.title, slide: i + 1, step });
+        expect(await visibleMarkup(linked.page)).toBe(await visibleMarkup(stepping.page));
+        await linked.page.screenshot({ path: `${SHOTS}/slide-${i + 1}-step-${step}.png` });
+        await stepping.page.keyboard.press("ArrowRight");
+      }
+    }
+    expect(stepping.errors).toEqual([]);
+    expect(linked.errors).toEqual([]);
+    await stepping.page.context().close();
+    await linked.page.context().close();
+  });
+
+  it("ends tweened steps in the same state as jumps (with motion on)", async () => {
+    const moving = await open(deckUrl("index.html#/2/2"), { motion: true });
+    await moving.page.keyboard.press("ArrowRight");
+    const tweened = await visibleMarkup(moving.page);
+    const jumped = await open(deckUrl("index.html#/2/3"));
+    expect(tweened).toBe(await visibleMarkup(jumped.page));
+    await moving.page.context().close();
+    await jumped.page.context().close();
+  });
+
+  it("shows only the current slide: the others are hidden from sight, focus and screen readers", async () => {
+    const { page } = await open(deckUrl("index.html#/2/1"));
+    await page.keyboard.press("ArrowLeft");
+    await page.keyboard.press("ArrowLeft");
+    expect(await page.locator("section.slide:not([hidden])").count()).toBe(1);
+    expect(await page.locator("section.slide[hidden]").count()).toBeGreaterThanOrEqual(1);
+    expect(await page.locator("section.slide:not([hidden]) h2").innerText()).toBe("B-Splines");
+    await page.context().close();
+  });
+
+  it("steps replace the history entry, slides add one: Back and Forward land where they should", async () => {
+    const { page } = await open(deckUrl("index.html#/2"));
+    const length = await page.evaluate(() => history.length);
+    await page.keyboard.press("ArrowRight");
+    await page.keyboard.press("ArrowRight");
+    expect(await page.evaluate(() => history.length)).toBe(length);
+    await page.keyboard.press("End");
+    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 0 });
+    await page.goBack();
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 2 });
+    await page.goForward();
+    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 0 });
+    await page.context().close();
+  });
+
+  it("says what is wrong with a malformed link and keeps the slide that was on screen", async () => {
+    const { page } = await open(deckUrl("index.html#/2/1"));
+    await page.evaluate(() => (location.hash = "#/99"));
+    await expect.poll(() => page.locator(".toast").innerText()).toMatch(/There is no slide 99: the deck has slides 1 to \d+\. Showing slide 2 instead\./);
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 1 });
+    expect(page.url()).toMatch(/#\/2\/1$/);
+    await page.evaluate(() => (location.hash = "#/2/77"));
+    await expect.poll(() => page.locator(".toast").innerText()).toMatch(/Slide 2 has steps 0 to 4; there is no step 77/);
+    await page.evaluate(() => (location.hash = "#hello"));
+    await expect.poll(() => page.locator(".toast").innerText()).toMatch(/not one this deck understands/);
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 1 });
+    await page.context().close();
+    const fresh = await open(deckUrl("index.html#/zero"));
+    expect(await onScreen(fresh.page)).toMatchObject({ slide: 1, step: 0 });
+    expect(await fresh.page.locator(".toast").innerText()).toMatch(/not one this deck understands/);
+    await fresh.page.context().close();
+  });
+
+  it("opens the contents with O or Esc, filters as one types, and goes with Enter", async () => {
+    const { page } = await open(deckUrl("index.html"));
+    await page.keyboard.press("o");
+    await expect.poll(() => page.locator(".contents-dialog").getAttribute("open")).not.toBeNull();
+    await page.keyboard.type("knot");
+    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual(["Knot Vector"]);
+    await page.keyboard.press("Enter");
+    expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 0 });
+    await page.keyboard.press("Escape");
+    await expect.poll(() => page.locator(".contents-dialog").getAttribute("open")).not.toBeNull();
+    await page.locator(".contents-list button", { hasText: "An Issue" }).click();
+    expect(await onScreen(page)).toMatchObject({ title: "An Issue" });
+    await page.context().close();
+  });
+
+  it("goes to a slide by number with G, and back to the slide seen before with Go Back", async () => {
+    const { page } = await open(deckUrl("index.html#/3"));
+    await page.keyboard.press("g");
+    await page.keyboard.type("42");
+    await page.keyboard.press("Enter");
+    expect(await page.locator(".goto-message").innerText()).toMatch(/There is no slide "42": type a number from 1 to \d+/);
+    await page.locator("#goto-number").fill("1");
+    await page.keyboard.press("Enter");
+    expect(await onScreen(page)).toMatchObject({ slide: 1 });
+    await page.locator(".nav-back").click();
+    expect(await onScreen(page)).toMatchObject({ slide: 3 });
+    await page.keyboard.press("Home");
+    await page.keyboard.press("ArrowRight");
+    await page.locator(".nav-back").click();
+    expect(await onScreen(page)).toMatchObject({ slide: 1 });
+    await page.context().close();
+  });
+
+  it("shows a help card with the keys on ?", async () => {
+    const { page } = await open(deckUrl("index.html"));
+    await page.keyboard.press("Shift+Slash");
+    await expect.poll(() => page.locator(".help-dialog").getAttribute("open")).not.toBeNull();
+    expect(await page.locator(".help-dialog").innerText()).toMatch(/full screen/);
+    await page.keyboard.press("Escape");
+    await expect.poll(() => page.locator(".help-dialog").getAttribute("open")).toBeNull();
+    await page.context().close();
+  });
+
+  it("swipes between slides on a touch screen, but not while dragging a point", async () => {
+    const { page } = await open(deckUrl("index.html#/3"), { hasTouch: true, isMobile: true, viewport: { width: 844, height: 390 } });
+    const swipe = async (fromX: number, toX: number, y: number) => {
+      await page.evaluate(
+        ([a, b, yy]) => {
+          const target = document.elementFromPoint(a!, yy!) ?? document.body;
+          const touch = (x: number) => new Touch({ identifier: 1, target, clientX: x, clientY: yy! });
+          target.dispatchEvent(new TouchEvent("touchstart", { touches: [touch(a!)], changedTouches: [touch(a!)], bubbles: true }));
+          target.dispatchEvent(new TouchEvent("touchend", { touches: [], changedTouches: [touch(b!)], bubbles: true }));
+        },
+        [fromX, toX, y],
+      );
+    };
+    await swipe(100, 500, 370);
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 4 });
+    await swipe(500, 100, 370);
+    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 0 });
+    await page.context().close();
+  });
+
+  it("fits the 16:9 stage to a projector and turns it upright on a phone held upright", async () => {
+    const projector = await open(deckUrl("index.html#/3/4"), { viewport: { width: 1280, height: 720 } });
+    const box = await projector.page.locator(".stage").boundingBox();
+    expect(box!.width / box!.height).toBeCloseTo(16 / 9, 2);
+    await projector.page.screenshot({ path: `${SHOTS}/projector-1280x720.png` });
+    const phone = await open(deckUrl("index.html#/2/4"), { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+    expect(await phone.page.locator(".deck").getAttribute("class")).toMatch(/portrait/);
+    const p = await phone.page.locator(".stage").boundingBox();
+    expect(p!.width).toBeLessThanOrEqual(391);
+    expect(p!.height / p!.width).toBeCloseTo(16 / 9, 2);
+    await phone.page.screenshot({ path: `${SHOTS}/phone-390x844.png` });
+    await projector.page.context().close();
+    await phone.page.context().close();
+  });
+});
