@@ -35,6 +35,8 @@ export interface PolygonLayer {
 
 export function controlPolygon(g: G, o: PolygonOptions): PolygonLayer {
   const radius = o.radius ?? 7;
+  // A figure with points to focus is a group of controls, not a picture (which may hold none).
+  g.node()?.ownerSVGElement?.setAttribute("role", "group");
   const edges = g.append("polyline").attr("class", `polygon ${o.className ?? ""}`.trim());
   const handles = g.append("g").attr("class", "handles");
   let current: readonly XY[] = [];

@@ -130,7 +130,7 @@ export const anIssue: SlideSpec = {
       const construction = deCasteljau(visible, S);
       const perPoint = construction.interpolations;
       cost.replaceChildren(
-        `${points.length} control points, so degree n = ${n}: de Casteljau needs n(n+1)/2 = ${perPoint} interpolations for each point of the curve, and the ${SAMPLES + 1} points drawn here took ${(perPoint * (SAMPLES + 1)).toLocaleString("en")}.`,
+        `${points.length} control points, degree n = ${n}: de Casteljau takes n(n+1)/2 = ${perPoint} interpolations per point, ${(perPoint * (SAMPLES + 1)).toLocaleString("en")} for the ${SAMPLES + 1} points drawn.`,
       );
 
       // de Casteljau's levels at s = 1/2, from the kernel's construction.
@@ -216,7 +216,7 @@ export const anIssue: SlideSpec = {
       pull.replaceChildren(
         changed === 0
           ? "Drag any control point: the dashed curve will keep where the curve was."
-          : `Control point ${which + 1} pulls on ${reach} of the ${SAMPLES + 1} points drawn (its basis function is positive there), so moving it moved them all; ${changed} by more than 10⁻¹². The dashed curve is where the curve was. Drag another.`,
+          : `Control point ${which + 1} pulls on ${reach} of the ${SAMPLES + 1} points drawn (its basis function is positive there); ${changed} moved by more than 10⁻¹². Dashed: the curve before.`,
       );
     }
 

@@ -93,12 +93,12 @@ describe("dragging control points", () => {
   it("counts de Casteljau's interpolations on An Issue as points are added", async () => {
     const { page } = await open(deckUrl("index.html#/2/2"));
     const caption = page.locator("section.slide:not([hidden]) .caption").first();
-    expect(await caption.innerText()).toMatch(/^11 control points, so degree n = 10: de Casteljau needs n\(n\+1\)\/2 = 55 interpolations/);
+    expect(await caption.innerText()).toBe("11 control points, degree n = 10: de Casteljau takes n(n+1)/2 = 55 interpolations per point, 11,055 for the 201 points drawn.");
     await page.locator("section.slide:not([hidden]) button", { hasText: "Add point" }).click();
-    expect(await caption.innerText()).toMatch(/^12 control points, so degree n = 11: .* = 66 interpolations/);
+    expect(await caption.innerText()).toMatch(/^12 control points, degree n = 11: .* = 66 interpolations/);
     await page.locator("section.slide:not([hidden]) button", { hasText: "Remove point" }).click();
     await page.locator("section.slide:not([hidden]) button", { hasText: "Remove point" }).click();
-    expect(await caption.innerText()).toMatch(/^10 control points, so degree n = 9: .* = 45 interpolations/);
+    expect(await caption.innerText()).toMatch(/^10 control points, degree n = 9: .* = 45 interpolations/);
     expect(await page.locator("section.slide:not([hidden]) circle.handle").count()).toBe(10);
     await page.locator("section.slide:not([hidden]) button", { hasText: "Reset" }).click();
     expect(await caption.innerText()).toMatch(/= 55 interpolations/);
@@ -108,14 +108,14 @@ describe("dragging control points", () => {
   it("shows on An Issue that dragging one point moves the whole curve", async () => {
     const { page } = await open(deckUrl("index.html#/2/4"));
     const pull = page.locator("section.slide:not([hidden]) .caption").nth(1);
-    expect(await pull.innerText()).toMatch(/^Control point 6 pulls on 199 of the 201 points drawn \(its basis function is positive there\), so moving it moved them all; 199 by more than 10⁻¹²\./);
+    expect(await pull.innerText()).toMatch(/^Control point 6 pulls on 199 of the 201 points drawn \(its basis function is positive there\); 199 moved by more than 10⁻¹²\./);
     const handle = page.locator("section.slide:not([hidden]) circle.handle").nth(2);
     const box = (await handle.boundingBox())!;
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
     await page.mouse.move(box.x + 10, box.y - 80, { steps: 4 });
     await page.mouse.up();
-    expect(await pull.innerText()).toMatch(/^Control point 3 pulls on 199 of the 201 points drawn .* moved them all; 1\d\d by more than 10⁻¹²\./);
+    expect(await pull.innerText()).toMatch(/^Control point 3 pulls on 199 of the 201 points drawn .*; 1\d\d moved by more than 10⁻¹²\./);
     await page.screenshot({ path: `${SHOTS}/an-issue-dragged.png` });
     await page.context().close();
   });

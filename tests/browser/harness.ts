@@ -18,7 +18,7 @@ export interface Opened {
 let browser: Browser;
 
 /** Connects this test file to the shared Chromium. */
-export function useBrowser(): { open(url: string, options?: BrowserContextOptions & { motion?: boolean }): Promise<Opened> } {
+export function useBrowser(): { open(url: string, options?: BrowserContextOptions & { motion?: boolean; ready?: string }): Promise<Opened> } {
   beforeAll(async () => {
     browser = await chromium.connect(inject("wsEndpoint"));
   });
@@ -27,7 +27,7 @@ export function useBrowser(): { open(url: string, options?: BrowserContextOption
   });
   return {
     async open(url, options = {}) {
-      const { motion = false, ...contextOptions } = options;
+      const { motion = false, ready = "[data-ready=true]", ...contextOptions } = options;
       const context = await browser.newContext({ viewport: { width: 1280, height: 764 }, reducedMotion: motion ? "no-preference" : "reduce", ...contextOptions });
       const page = await context.newPage();
       const errors: string[] = [];
@@ -36,7 +36,7 @@ export function useBrowser(): { open(url: string, options?: BrowserContextOption
       });
       page.on("pageerror", (e) => errors.push(String(e)));
       await page.goto(url);
-      await page.waitForSelector("[data-ready=true]", { state: "attached" });
+      await page.waitForSelector(ready, { state: "attached" });
       return { page, errors };
     },
   };

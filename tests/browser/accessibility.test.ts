@@ -1,0 +1,52 @@
+import { readFileSync } from "node:fs";
+import { createRequire } from "node:module";
+import { describe, expect, it } from "vitest";
+import { deckShape, deckUrl, useBrowser } from "./harness.js";
+
+const { open } = useBrowser();
+const axeSource = readFileSync(createRequire(import.meta.url).resolve("axe-core/axe.min.js"), "utf8");
+
+interface Violation {
+  id: string;
+  impact: string | null;
+  help: string;
+  nodes: { target: string[] }[];
+}
+
+describe("accessibility", () => {
+  it("has no serious or critical axe-core violation on any slide or step", async () => {
+    const { page } = await open(deckUrl("index.html"));
+    const shape = await deckShape(page);
+    await page.addScriptTag({ content: axeSource });
+    const found: string[] = [];
+    for (const [i, slide] of shape.entries()) {
+      for (let step = 0; step <= slide.steps; step++) {
+        await page.evaluate(([s, k]) => (location.hash = `#/${s}/${k}`), [i + 1, step]);
+        await page.waitForFunction(([s, k]) => document.querySelector(".deck")?.getAttribute("data-slide") === String(s) && document.querySelector(".deck")?.getAttribute("data-step") === String(k), [i + 1, step]);
+        const violations = await page.evaluate(async () => {
+          const axe = (window as unknown as { axe: { run(c: unknown, o: unknown): Promise<{ violations: Violation[] }> } }).axe;
+          const result = await axe.run(document, { resultTypes: ["violations"] });
+          return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.map((n) => ({ target: n.target })) }));
+        });
+        for (const v of violations) {
+          if (v.impact === "serious" || v.impact === "critical") found.push(`slide ${i + 1} step ${step}: ${v.id} (${v.impact}) ${v.help}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
+        }
+      }
+    }
+    expect(found).toEqual([]);
+    await page.context().close();
+  });
+
+  it("announces the slide change once, names every figure by what it shows, and moves focus to the new title", async () => {
+    const { page } = await open(deckUrl("index.html#/1"));
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => page.locator(".announcer").innerText()).toBe("Slide 2 of 3: An Issue");
+    expect(await page.evaluate(() => document.activeElement?.textContent)).toBe("An Issue");
+    const labels = await page.locator("section.slide:not([hidden]) svg.figure").evaluateAll((svgs) => svgs.map((s) => s.getAttribute("aria-label") ?? ""));
+    expect(labels.length).toBeGreaterThan(0);
+    for (const label of labels) expect(label.length).toBeGreaterThan(20);
+    await page.keyboard.press("ArrowRight");
+    expect(await page.locator(".announcer").innerText()).toBe("Slide 2 of 3: An Issue");
+    await page.context().close();
+  });
+});

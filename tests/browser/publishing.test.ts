@@ -1,0 +1,136 @@
+import { readFileSync } from "node:fs";
+import { pathToFileURL } from "node:url";
+import { describe, expect, inject, it } from "vitest";
+import { deckShape, deckUrl, onScreen, SHOTS, useBrowser } from "./harness.js";
+
+const { open } = useBrowser();
+
+describe("embedding in a course page on another origin", () => {
+  const example = () => `${inject("hostOrigin")}/embed-example.html?deck=${encodeURIComponent(deckUrl("index.html"))}`;
+
+  it("loads the whole deck and one slide, and drives the deck through postMessage", async () => {
+    // Tall enough that Chromium paints both iframes (it skips painting iframes out of view).
+    const { page, errors } = await open(example(), { ready: "#log", viewport: { width: 1280, height: 1600 } });
+    const log = page.locator("#log");
+    await expect.poll(() => log.innerText()).toMatch(/deck: \{"type":"bspline-deck","event":"ready","slide":1,"step":0,"slideCount":\d+/);
+    await expect.poll(() => log.innerText()).toMatch(/single: \{"type":"bspline-deck","event":"ready","slide":3,/);
+    const deck = page.frameLocator("#deck");
+    expect(await deck.locator(".bar").isVisible()).toBe(false);
+    await page.locator("#slide").fill("2");
+    await page.locator("#step").fill("3");
+    await page.locator("#go").click();
+    await expect.poll(() => log.innerText()).toMatch(/"event":"slidechange","slide":2,"step":3/);
+    await expect.poll(() => page.locator("#where").innerText()).toBe("slide 2 of 3, step 3 of 4: An Issue");
+    await page.locator("[data-call=next]").click();
+    await expect.poll(() => log.innerText()).toMatch(/"event":"stepchange","slide":2,"step":4/);
+    expect(await deck.locator("section.slide:not([hidden]) h2").innerText()).toBe("An Issue");
+    await page.screenshot({ path: `${SHOTS}/embed-example.png`, fullPage: true });
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("answers only the methods on its allowlist", async () => {
+    const { page } = await open(example(), { ready: "#log" });
+    await expect.poll(() => page.locator("#log").innerText()).toMatch(/"event":"ready"/);
+    const reply = await page.evaluate(async (origin) => {
+      const frame = (document.getElementById("deck") as HTMLIFrameElement).contentWindow!;
+      const answer = (id: number) =>
+        new Promise<unknown>((resolve) =>
+          window.addEventListener("message", function on(e) {
+            if (e.data?.id === id) {
+              window.removeEventListener("message", on);
+              resolve(e.data);
+            }
+          }),
+        );
+      const bad = answer(101);
+      frame.postMessage({ type: "bspline-deck", method: "eval", args: ["alert(1)"], id: 101 }, origin);
+      const good = answer(102);
+      frame.postMessage({ type: "bspline-deck", method: "position", id: 102 }, origin);
+      return [await bad, await good];
+    }, inject("deckOrigin"));
+    expect(reply[0]).toEqual({ type: "bspline-deck", id: 101, error: 'Unknown method "eval"; the deck accepts goTo, step, next, previous, position.' });
+    expect(reply[1]).toMatchObject({ type: "bspline-deck", id: 102, result: { slide: 1, step: 0, title: "B-Splines" } });
+    await page.context().close();
+  });
+
+  it("takes keys only while the iframe has focus", async () => {
+    const { page } = await open(example(), { ready: "#log" });
+    await expect.poll(() => page.locator("#log").innerText()).toMatch(/deck: .*"event":"ready"/);
+    await page.keyboard.press("ArrowRight");
+    expect(await page.frameLocator("#deck").locator(".deck").getAttribute("data-slide")).toBe("1");
+    await page.frameLocator("#deck").locator("section.slide:not([hidden]) h2").click();
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => page.frameLocator("#deck").locator(".deck").getAttribute("data-slide")).toBe("2");
+    await page.context().close();
+  });
+
+  it("shows one slide alone with ?embed&only=N, with its steps and nothing else", async () => {
+    const { page } = await open(deckUrl("index.html?embed&only=2"));
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 0, title: "An Issue" });
+    for (let k = 0; k < 8; k++) await page.keyboard.press("ArrowRight");
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 4 });
+    await page.keyboard.press("Home");
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 0 });
+    await page.keyboard.press("ArrowLeft");
+    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 0 });
+    await page.evaluate(() => (location.hash = "#/1"));
+    await expect.poll(() => page.locator(".toast").innerText()).toBe("This page shows slide 2 only.");
+    expect(await onScreen(page)).toMatchObject({ slide: 2 });
+    await page.context().close();
+  });
+});
+
+describe("printing", () => {
+  it("?print lays out one page per slide and one per step of an animated slide", async () => {
+    const shape = await (async () => {
+      const { page } = await open(deckUrl("index.html"));
+      const s = await deckShape(page);
+      await page.context().close();
+      return s;
+    })();
+    const expected = shape.reduce((n, s) => n + s.steps + 1, 0);
+    const { page, errors } = await open(deckUrl("index.html?print"));
+    expect(Number(await page.locator("#print").getAttribute("data-pages"))).toBe(expected);
+    expect(await page.locator(".print-page").count()).toBe(expected);
+    const footers = await page.locator(".print-footer").allInnerTexts();
+    expect(footers[1]).toBe("2 / 3 · step 0 of 4");
+    expect(footers[2]).toBe("2 / 3 · step 1 of 4: Option 1: one Bézier curve");
+    await page.emulateMedia({ media: "print" });
+    const pdf = await page.pdf({ width: "1280px", height: "720px", printBackground: true, preferCSSPageSize: true });
+    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+    expect(pages).toBe(expected);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("prints every slide and step from the browser's own print too, not just the one on screen", async () => {
+    const { page } = await open(deckUrl("index.html#/2/1"));
+    await page.emulateMedia({ media: "print" });
+    const pdf = await page.pdf({ width: "1280px", height: "720px", printBackground: true, preferCSSPageSize: true });
+    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+    expect(pages).toBe(Number(await page.locator("#print").getAttribute("data-pages")));
+    await page.context().close();
+  });
+});
+
+describe("the single HTML file", () => {
+  it("works opened straight from disk, with its fonts inlined and no request elsewhere", async () => {
+    const file = inject("singleFile");
+    const html = readFileSync(file, "utf8");
+    expect(html).not.toMatch(/<script[^>]+src=/);
+    expect(html).not.toMatch(/<link[^>]+stylesheet/);
+    expect(html).toMatch(/data:font\/woff2;base64/);
+    const { page, errors } = await open(`${pathToFileURL(file).href}#/3/4`);
+    const requests: string[] = [];
+    page.on("request", (r) => requests.push(r.url()));
+    expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 4 });
+    expect(await page.evaluate(async () => (await document.fonts.ready, document.fonts.check("20px KaTeX_Main")))).toBe(true);
+    await page.keyboard.press("ArrowLeft");
+    expect(await onScreen(page)).toMatchObject({ step: 3 });
+    expect(requests.filter((u) => !u.startsWith("file:") && !u.startsWith("data:"))).toEqual([]);
+    await page.screenshot({ path: `${SHOTS}/single-file.png` });
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
