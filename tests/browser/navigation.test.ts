@@ -181,3 +181,27 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await phone.page.context().close();
   });
 });
+
+describe("playing the steps", () => {
+  it("plays a slide's steps like a film at the chosen speed, and pauses", async () => {
+    const { page } = await open(deckUrl("index.html#/3"), { motion: true });
+    await page.locator("section.slide:not([hidden]) .step-speed").selectOption("2");
+    await page.locator("section.slide:not([hidden]) .step-play").click();
+    expect(await page.locator("section.slide:not([hidden]) .step-play").getAttribute("aria-pressed")).toBe("true");
+    await expect.poll(async () => (await onScreen(page)).step, { timeout: 8000 }).toBe(4);
+    await expect.poll(() => page.locator("section.slide:not([hidden]) .step-play").getAttribute("aria-pressed")).toBe("false");
+    await page.locator("section.slide:not([hidden]) .step-scrubber").fill("1");
+    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 1 });
+    expect(await page.locator("section.slide:not([hidden]) .step-name").innerText()).toBe("Step 1 of 4: No entry more than D times");
+    await page.context().close();
+  });
+
+  it("goes full screen with F, and leaves it with F again", async () => {
+    const { page } = await open(deckUrl("index.html#/2"));
+    await page.keyboard.press("f");
+    await expect.poll(() => page.evaluate(() => document.fullscreenElement?.className ?? null)).toMatch(/deck/);
+    await page.keyboard.press("f");
+    await expect.poll(() => page.evaluate(() => document.fullscreenElement)).toBeNull();
+    await page.context().close();
+  });
+});

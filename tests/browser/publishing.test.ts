@@ -62,6 +62,12 @@ describe("embedding in a course page on another origin", () => {
     await page.frameLocator("#deck").locator("section.slide:not([hidden]) h2").click();
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => page.frameLocator("#deck").locator(".deck").getAttribute("data-slide")).toBe("2");
+    // The iframe has allowfullscreen, so F works inside it.
+    await page.keyboard.press("f");
+    const frame = page.frames().find((f) => f.url().includes("embed") && !f.url().includes("only"))!;
+    await expect.poll(() => frame.evaluate(() => document.fullscreenElement !== null)).toBe(true);
+    await page.keyboard.press("f");
+    await expect.poll(() => frame.evaluate(() => document.fullscreenElement !== null)).toBe(false);
     await page.context().close();
   });
 
