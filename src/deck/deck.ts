@@ -1,4 +1,3 @@
-import { activeTweens } from "../figures/motion.js";
 import { KEY_HELP, actionOf, type DeckAction } from "./keys.js";
 import { formatHash, parseHash } from "./location.js";
 import { stepControls, type StepControls } from "./stepControls.js";
@@ -409,9 +408,8 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
   window.addEventListener("popstate", () => fromHash(false));
   window.addEventListener("hashchange", () => fromHash(false));
   fromHash(true);
-  // The test harness and the embed API read this; it says what is on screen.
+  // The deck is on screen (tests wait for this).
   host.dataset.ready = "true";
-  Object.defineProperty(window, "__deckTweens", { value: activeTweens, configurable: true });
 
   return {
     goTo: (slide, step = 0) => goTo(slide, step),

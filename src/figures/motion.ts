@@ -1,12 +1,8 @@
 import type { BaseType, Selection } from "d3-selection";
 import "d3-transition";
 
+/** Tweens running now; while there are any, <html data-animating="true"> (tests wait on it). */
 let active = 0;
-
-/** The number of tweens running now (the deck exposes it, so tests can wait for the end state). */
-export function activeTweens(): number {
-  return active;
-}
 
 export type Attributes<D> = Record<string, (d: D, i: number) => string | number | null>;
 
