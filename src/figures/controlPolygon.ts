@@ -21,6 +21,8 @@ export interface PolygonOptions {
   edges?: boolean;
   className?: string;
   radius?: number;
+  /** Points to look at, not to move: no handlers, not focusable. */
+  readonly?: boolean;
 }
 
 /**
@@ -36,7 +38,7 @@ export interface PolygonLayer {
 export function controlPolygon(g: G, o: PolygonOptions): PolygonLayer {
   const radius = o.radius ?? 7;
   // A figure with points to focus is a group of controls, not a picture (which may hold none).
-  g.node()?.ownerSVGElement?.setAttribute("role", "group");
+  if (o.readonly !== true) g.node()?.ownerSVGElement?.setAttribute("role", "group");
   const edges = g.append("polyline").attr("class", `polygon ${o.className ?? ""}`.trim());
   const handles = g.append("g").attr("class", "handles");
   let current: readonly XY[] = [];
@@ -94,10 +96,8 @@ export function controlPolygon(g: G, o: PolygonOptions): PolygonLayer {
   }
 
   function place(sel: ReturnType<typeof handles.selectAll<SVGCircleElement, XY>>): void {
-    sel
-      .attr("cx", (p) => r2(o.x(p[0])))
-      .attr("cy", (p) => r2(o.y(p[1])))
-      .attr("aria-label", (p, i) => o.label(i, p));
+    sel.attr("cx", (p) => r2(o.x(p[0]))).attr("cy", (p) => r2(o.y(p[1])));
+    if (o.readonly !== true) sel.attr("aria-label", (p, i) => o.label(i, p));
   }
 
   function polyline(points: readonly XY[]): string {
@@ -112,17 +112,19 @@ export function controlPolygon(g: G, o: PolygonOptions): PolygonLayer {
         .selectAll<SVGCircleElement, XY>("circle")
         .data(points as XY[])
         .join((enter) =>
-          enter
-            .append("circle")
-            .attr("class", "handle")
-            .attr("r", radius)
-            .attr("tabindex", 0)
-            .attr("role", "button")
-            .attr("aria-roledescription", "draggable point")
-            .attr("data-drag", "")
-            .each(function (_p, i) {
-              bind(this, i);
-            }),
+          o.readonly === true
+            ? enter.append("circle").attr("class", "handle readonly").attr("r", radius)
+            : enter
+                .append("circle")
+                .attr("class", "handle")
+                .attr("r", radius)
+                .attr("tabindex", 0)
+                .attr("role", "button")
+                .attr("aria-roledescription", "draggable point")
+                .attr("data-drag", "")
+                .each(function (_p, i) {
+                  bind(this, i);
+                }),
         );
       place(sel);
     },

@@ -43,3 +43,9 @@ export function fractionTex(x: number): string {
   const sign = f.numerator < 0 ? "-" : "";
   return `${sign}\\tfrac{${Math.abs(f.numerator)}}{${f.denominator}}`;
 }
+
+/** x to `digits` decimals, after snapping away float noise (so that equal values print alike). */
+export function fixed(x: number, digits = 3): string {
+  const snapped = Math.round(x * 1e9) / 1e9;
+  return (snapped === 0 ? 0 : snapped).toFixed(digits);
+}

@@ -16,3 +16,4 @@ export { derivativeAt } from "./derivative.js";
 export { basis } from "./basis.js";
 export { toBezier, decouple, type BezierSegment, type Decoupling } from "./bezier.js";
 export { deCasteljau, type DeCasteljau } from "./deCasteljau.js";
+export { polynomialPieces, segmentSpline, type PolynomialPiece } from "./polynomials.js";

@@ -58,3 +58,15 @@ export function decodePoints(text: string, dim: number): number[][] | null {
   if (points.length === 0 || points.some((p) => p.length !== dim || p.some((v) => !Number.isFinite(v)))) return null;
   return points;
 }
+
+/** Numbers as link text: "1.2,3,-0.5" with 3 decimals. */
+export function encodeValues(values: readonly number[]): string {
+  return values.map((v) => String(Math.round(v * 1000) / 1000)).join(",");
+}
+
+/** undefined when absent, null when not `count` finite numbers. */
+export function decodeValues(text: string | null, count: number): number[] | null | undefined {
+  if (text === null) return undefined;
+  const values = text.split(",").map(Number);
+  return values.length === count && values.every(Number.isFinite) ? values : null;
+}

@@ -8,6 +8,7 @@ import {
   evaluate,
   greville,
   insertKnot,
+  polynomialPieces,
   type Spline,
 } from "../../src/kernel/index.js";
 import { expectClose } from "../helpers.js";
@@ -110,5 +111,19 @@ describe("the lecture's own numbers", () => {
     expect(() => dimension(printedD, 3)).toThrow(/last knot \(4\) occurs twice/);
     // The page also calls it "length 10"; it has 9 entries.
     expect(printedD).toHaveLength(9);
+  });
+});
+
+describe("the Small Example's pieces", () => {
+  it("writes a member of V([0,0,1,2,2]) as p1 = a0 + a1 t + a2 t^2 and p2 = b0 + b1 t + b2 t^2 meeting both relations", () => {
+    const spline = { degree: 2, knots: small, points: [[1], [3], [-1], [2]] };
+    const [p1, p2] = polynomialPieces(spline);
+    const a = p1!.coefficients.map((c) => c[0]!);
+    const b = p2!.coefficients.map((c) => c[0]!);
+    expect(a[0]! + a[1]! + a[2]!).toBeCloseTo(b[0]! + b[1]! + b[2]!, 12);
+    expect(2 * a[2]! + a[1]!).toBeCloseTo(2 * b[2]! + b[1]!, 12);
+    // p1 on [0, 1] starts at the first control point, p2 on [1, 2] ends at the last.
+    expect(a[0]).toBeCloseTo(1, 12);
+    expect(b[0]! + 2 * b[1]! + 4 * b[2]!).toBeCloseTo(2, 12);
   });
 });

@@ -10,6 +10,7 @@ import {
   greville,
   insertKnot,
   multiplicity,
+  polynomialPieces,
   toBezier,
   type Spline,
 } from "../../src/kernel/index.js";
@@ -171,6 +172,23 @@ describe("properties of every valid spline", () => {
         const dim = spline.points[0]!.length;
         expect(flat).toHaveLength(ts.length * dim);
         ts.forEach((t, k) => expectClose(flat.subarray(k * dim, k * dim + dim), evaluate(spline, t), magnitude(spline.points), tol));
+      }),
+    );
+  });
+});
+
+describe("polynomial pieces", () => {
+  it("each piece, written in powers of t, agrees with the spline on its interval", () => {
+    fc.assert(
+      fc.property(splineArb, fc.double({ min: 0, max: 1, noNaN: true }), (spline, s) => {
+        const pieces = polynomialPieces(spline);
+        expect(pieces.map((p) => p.interval)).toEqual(toBezier(spline).map((seg) => seg.interval));
+        for (const { interval, coefficients } of pieces) {
+          const t = interval[0] + s * (interval[1] - interval[0]);
+          const value = coefficients[0]!.map((_, c) => coefficients.reduce((acc, cj, j) => acc + cj[c]! * t ** j, 0));
+          const scale = magnitude(spline.points) * Math.max(1, Math.abs(t)) ** spline.degree * 10;
+          expectClose(value, evaluate(spline, Math.min(interval[1], t)), scale, 1e-9);
+        }
       }),
     );
   });

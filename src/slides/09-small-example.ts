@@ -1,0 +1,92 @@
+import { functionFigure } from "../figures/functionFigure.js";
+import { tex } from "../figures/math.js";
+import type { SlideSpec } from "../deck/types.js";
+import { countDimension, polynomialPieces, type Relation, type Spline } from "../kernel/index.js";
+import { columns, decodeValues, encodeValues, para, reveal, toolbar } from "./layout.js";
+
+const KNOTS = [0, 0, 1, 2, 2];
+const DEGREE = 2;
+const VALUES = [0.4, 2.4, 0.6, 1.8];
+
+/** A relation as TeX: sum_j c_j a_j = sum_j c_j b_j, the way the lecture writes it. */
+export function relationTex(r: Relation): string {
+  const side = (name: string) =>
+    r.coefficients
+      .map((c, j) => (c === 0 ? null : `${c === 1 ? "" : c}${name}_${j}`))
+      .filter((t): t is string => t !== null)
+      .join(" + ");
+  return `${side("a")} = ${side("b")}`;
+}
+
+export const smallExample: SlideSpec = {
+  title: "Interpretation: A Small Example",
+  pages: "9",
+  steps: ["Six unknowns", "Relation (i): the slopes agree at 1", "Relation (ii): the values agree at 1", "dim V = 6 − 2 = 4"],
+  build(root, ctx) {
+    const { text, figure } = columns(root, "even");
+    root.classList.add("dense");
+    const count = countDimension(KNOTS, DEGREE);
+    const junction = count.junctions[0]!;
+    const [value, slope] = [junction.relations[0]!, junction.relations[1]!];
+    para(text, "Let's look at $[0\\,0\\,1\\,2\\,2]$. $V([0\\,0\\,1\\,2\\,2])$ will denote the space of all piece-wise polynomial functions of degree 2 on $[0, 2]$ with defect 1 at 1.");
+    para(text, `Thus $V$ consists of two degree-2 polynomials $p_1 = a_0 + a_1 t + a_2 t^2$ and $p_2 = b_0 + b_1 t + b_2 t^2$: ${count.unknowns} variables.`, 1);
+    const rel = document.createElement("ol");
+    rel.className = "relations";
+    rel.setAttribute("type", "i");
+    text.append(rel);
+    const li1 = document.createElement("li");
+    li1.dataset.from = "2";
+    li1.innerHTML = `${tex("p_1'(1) = p_2'(1)")}, that is ${tex(relationTex(slope))}`;
+    const li2 = document.createElement("li");
+    li2.dataset.from = "3";
+    li2.innerHTML = `${tex("p_1(1) = p_2(1)")}, that is ${tex(relationTex(value))}`;
+    rel.append(li1, li2);
+    para(text, `So there are ${count.unknowns} variables and ${count.relations} relations between them: the dimension of $V$ is ${count.unknowns} − ${count.relations} = ${count.dimension}.`, 4).classList.add("count-sum");
+    const live = para(text, "", 1);
+    live.classList.add("caption");
+
+    let values = [...VALUES];
+    const spline = (): Spline => ({ degree: DEGREE, knots: KNOTS, points: values.map((v) => [v]) });
+    const fig = functionFigure(figure, {
+      width: 620,
+      height: 380,
+      yDomain: [-0.5, 3],
+      onChange(v) {
+        values = v;
+        draw();
+      },
+      onEnd: () => ctx.stateChanged(),
+    });
+    para(figure, `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics stay joined, with equal slope, at 1.`).classList.add("caption");
+    toolbar(figure, [["Reset", () => ((values = [...VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"]]);
+
+    function draw(): void {
+      const s = spline();
+      fig.draw(s);
+      const [p1, p2] = polynomialPieces(s);
+      const a = p1!.coefficients.map((c) => c[0]!);
+      const b = p2!.coefficients.map((c) => c[0]!);
+      const lhs = (r: Relation, x: number[]) => r.coefficients.reduce((acc, c, j) => acc + c * x[j]!, 0);
+      const n = (x: number) => (Math.abs(x) < 5e-13 ? 0 : x).toFixed(3);
+      live.innerHTML =
+        `Now ${tex(`a = (${a.map(n).join(", ")})`)} and ${tex(`b = (${b.map(n).join(", ")})`)}: ` +
+        `${tex(relationTex(slope))} reads ${n(lhs(slope, a))} = ${n(lhs(slope, b))}, and ${tex(relationTex(value))} reads ${n(lhs(value, a))} = ${n(lhs(value, b))}.`;
+      fig.frame.describe(`A function in V([0,0,1,2,2]): p1 = ${a.map(n).join(" + ")} t-powers on [0, 1], p2 = ${b.map(n).join(" + ")} on [1, 2]; values and slopes agree at 1. Its 4 control values can be dragged.`);
+    }
+
+    return {
+      show(k) {
+        reveal(root, k);
+        draw();
+      },
+      state: () => (encodeValues(values) === encodeValues(VALUES) ? {} : { v: encodeValues(values) }),
+      restore(params) {
+        const v = decodeValues(params.get("v"), VALUES.length);
+        if (v === undefined) return null;
+        if (v === null) return `The control values in this link could not be read (${VALUES.length} numbers); the slide shows its own.`;
+        values = v;
+        return null;
+      },
+    };
+  },
+};
