@@ -10,13 +10,19 @@ export type Attributes<D> = Record<string, (d: D, i: number) => string | number 
  * Moves a selection to new attributes: tweened over `ms` (d3-transition), or at once when ms is
  * 0. The end state is the same either way; only the path there differs.
  */
-export function tween<E extends BaseType, D>(selection: Selection<E, D, BaseType, unknown>, ms: number, attrs: Attributes<D>): void {
+export function tween<E extends BaseType, D>(
+  selection: Selection<E, D, BaseType, unknown>,
+  ms: number,
+  attrs: Attributes<D>,
+  delay?: (d: D, i: number) => number,
+): void {
   selection.interrupt();
   if (ms <= 0 || selection.empty()) {
     for (const [name, value] of Object.entries(attrs)) selection.attr(name, value);
     return;
   }
   const t = selection.transition().duration(ms);
+  if (delay !== undefined) t.delay(delay);
   for (const [name, value] of Object.entries(attrs)) t.attr(name, value);
   active++;
   document.documentElement.dataset.animating = "true";

@@ -124,7 +124,7 @@ export const option2: SlideSpec = {
         return { j, c: continuityOf(left, right), left, right };
       });
       status.innerHTML = verdicts
-        .map(({ j, c, left, right }) => `<li data-junction="${j + 1}" data-continuity="${c}">At p${j + 1}: ${WORDS[c]} (${fmt(left)} and ${fmt(right)})</li>`)
+        .map(({ j, c, left, right }) => `<li data-junction="${j + 1}" data-continuity="${c}">At p${j + 1}: ${WORDS[c]} ${fmt(left)} and ${fmt(right)}</li>`)
         .join("");
       f.describe(
         `Three cubic Bézier pieces joined at p2 and p3, with ${points.length} draggable control points. ${verdicts.map(({ j, c }) => `At p${j + 1}: ${WORDS[c]}.`).join(" ")}`,

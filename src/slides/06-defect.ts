@@ -24,6 +24,8 @@ export function defectSpline(d: number, offsets: readonly number[]): Spline {
   return { ...spline, points: spline.points.map((p, i) => (i > D ? [p[0]! + (offsets[i - D - 1] ?? 0)] : [...p])) };
 }
 
+let groups = 0;
+
 export const defect: SlideSpec = {
   title: "Defect",
   pages: "6",
@@ -34,10 +36,11 @@ export const defect: SlideSpec = {
     para(text, "Question: what is the maximum $k$ so that $p_1$ and $p_2$ are $C^k$-continuous at $\\alpha_2$?", 1);
     para(text, "Answer: obviously the degree $D$, in which case $p_1$ and $p_2$ are identical. Indeed the $D+1$ relations $p_1(\\alpha_2) = p_2(\\alpha_2)$, $p_1'(\\alpha_2) = p_2'(\\alpha_2)$, …, $p_1^{(D)}(\\alpha_2) = p_2^{(D)}(\\alpha_2)$ force $p_1 = p_2$.", 2);
     para(text, "We say that $f = (p_1, \\ldots, p_{k-1})$ has a defect of (at most) $d$ at $\\alpha_2$ if $p_1^{(i)}(\\alpha_2) = p_2^{(i)}(\\alpha_2)$ for $i = 0, 1, \\ldots, D - d$.", 3);
+    const group = ++groups;
     const controls = document.createElement("div");
     controls.className = "defect-controls";
     controls.dataset.from = "3";
-    controls.innerHTML = `<span id="defect-label">defect d at α₂ =</span> ${[0, 1, 2, 3].map((d) => `<label><input type="radio" name="defect-${Math.random().toString(36).slice(2)}" value="${d}"> ${d}</label>`).join(" ")}`;
+    controls.innerHTML = `<span id="defect-label">defect d at α₂ =</span> ${[0, 1, 2, 3].map((d) => `<label><input type="radio" name="defect-${group}" value="${d}"> ${d}</label>`).join(" ")}`;
     controls.setAttribute("role", "radiogroup");
     controls.setAttribute("aria-labelledby", "defect-label");
     text.append(controls);

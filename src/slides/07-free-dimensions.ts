@@ -1,4 +1,5 @@
 import { frame, r2 } from "../figures/frame.js";
+import { tween } from "../figures/motion.js";
 import { knotAxis, sub } from "../figures/knotAxis.js";
 import { knotEditor, type KnotVectorValue } from "../figures/knotEditor.js";
 import { pieceColour } from "../figures/palette.js";
@@ -71,9 +72,9 @@ export const freeDimensions: SlideSpec = {
           e.append("text").attr("class", "total");
           return e;
         })
-        .attr("style", (b) => `--i: ${b.i}`)
-        .classed("shown", (b) => b.shown)
-        .classed("replay", replay);
+        .classed("shown", (b) => b.shown);
+      // The pieces arrive one after another when the step is played; at once otherwise.
+      tween(g, replay ? ctx.duration() : 0, { opacity: (b) => (b.shown ? 1 : 0) }, (b) => b.i * 450);
       g.select("rect").attr("x", (b) => r2(b.x0 + 3)).attr("width", (b) => r2(Math.max(8, b.x1 - b.x0 - 6))).attr("y", 120).attr("height", 110).attr("rx", 8).attr("fill", (b) => pieceColour(b.i));
       g.select("text.brings").attr("x", (b) => r2((b.x0 + b.x1) / 2)).attr("y", 172).attr("text-anchor", "middle").text((b) => `+${b.brings}`);
       g.select("text.why").attr("x", (b) => r2((b.x0 + b.x1) / 2)).attr("y", 200).attr("text-anchor", "middle").text((b) => `p${sub(b.i + 1)}: ${b.why}`);

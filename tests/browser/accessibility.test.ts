@@ -40,13 +40,13 @@ describe("accessibility", () => {
   it("announces the slide change once, names every figure by what it shows, and moves focus to the new title", async () => {
     const { page } = await open(deckUrl("index.html#/1"));
     await page.keyboard.press("ArrowRight");
-    await expect.poll(() => page.locator(".announcer").innerText()).toBe("Slide 2 of 3: An Issue");
+    await expect.poll(() => page.locator(".announcer").innerText()).toMatch(/^Slide 2 of \d+: An Issue$/);
     expect(await page.evaluate(() => document.activeElement?.textContent)).toBe("An Issue");
     const labels = await page.locator("section.slide:not([hidden]) svg.figure").evaluateAll((svgs) => svgs.map((s) => s.getAttribute("aria-label") ?? ""));
     expect(labels.length).toBeGreaterThan(0);
     for (const label of labels) expect(label.length).toBeGreaterThan(20);
     await page.keyboard.press("ArrowRight");
-    expect(await page.locator(".announcer").innerText()).toBe("Slide 2 of 3: An Issue");
+    expect(await page.locator(".announcer").innerText()).toMatch(/^Slide 2 of \d+: An Issue$/);
     await page.context().close();
   });
 });

@@ -1,11 +1,13 @@
 import { describe, expect, it } from "vitest";
-import { deckUrl, onScreen, SHOTS, useBrowser } from "./harness.js";
+import { deckUrl, onScreen, SHOTS, SLIDE, useBrowser } from "./harness.js";
+
+const KV = SLIDE["Knot Vector"];
 
 const { open } = useBrowser();
 
 describe("the knot-vector editor", () => {
   it("refuses bad input with a message in plain words and keeps the last valid figure", async () => {
-    const { page, errors } = await open(deckUrl("index.html#/3/3"));
+    const { page, errors } = await open(deckUrl(`index.html#/${KV}/3`));
     const figure = page.locator("section.slide:not([hidden]) .column-figure svg.figure");
     const before = await figure.getAttribute("aria-label");
     expect(before).toMatch(/\[0, 0, 0, 2, 4, 4, 4\], degree 3, length 7: .* 5 control points/);
@@ -26,13 +28,13 @@ describe("the knot-vector editor", () => {
     // Keys typed into the field do not drive the deck.
     await text.press("ArrowLeft");
     await text.press("n");
-    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 3 });
+    expect(await onScreen(page)).toMatchObject({ slide: KV, step: 3 });
     // A valid vector redraws, and the link carries it.
     await text.fill("0, 0, 0, 1, 2, 2, 4, 4, 4");
     expect(await message.innerText()).toBe("");
     expect(await figure.getAttribute("aria-label")).toMatch(/length 9: .* 7 control points/);
     expect(await page.locator("section.slide:not([hidden]) .meaning").innerText()).toMatch(/m − D \+ 1 = 9 − 3 \+ 1 = 7/);
-    expect(decodeURIComponent(page.url())).toMatch(/#\/3\/3\?knots=0,0,0,1,2,2,4,4,4&degree=3$/);
+    expect(decodeURIComponent(page.url())).toMatch(new RegExp(`#/${KV}/3\\?knots=0,0,0,1,2,2,4,4,4&degree=3$`));
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     expect(await page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label")).toMatch(/length 9/);
@@ -41,7 +43,7 @@ describe("the knot-vector editor", () => {
   });
 
   it("shows the checker's verdict on the lecture's printed example D", async () => {
-    const { page } = await open(deckUrl("index.html#/3/4"));
+    const { page } = await open(deckUrl(`index.html#/${KV}/4`));
     await page.locator("section.slide:not([hidden]) .knot-example", { hasText: "D (as printed)" }).click();
     expect(await page.locator("section.slide:not([hidden]) .knot-message").innerText()).toMatch(/^The last knot \(4\) occurs twice/);
     expect(await page.locator("section.slide:not([hidden]) .examples-table").innerText()).toMatch(/D\s+\[0,0,0,1,2,2,3,4,4\]\s+9\s+The last knot \(4\) occurs twice/);
@@ -52,7 +54,7 @@ describe("the knot-vector editor", () => {
   });
 
   it("refuses a knot vector in a link with a message, and shows the lecture's own", async () => {
-    const { page } = await open(deckUrl("index.html#/3/0?knots=0,0,1,1&degree=3"));
+    const { page } = await open(deckUrl(`index.html#/${KV}/0?knots=0,0,1,1&degree=3`));
     expect(await page.locator(".toast").innerText()).toMatch(/The knot vector in this link was refused: The first knot \(0\) occurs twice/);
     expect(await page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label")).toMatch(/\[0, 0, 0, 2, 4, 4, 4\]/);
     await page.context().close();

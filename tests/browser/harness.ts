@@ -64,7 +64,8 @@ export async function deckShape(page: Page): Promise<{ title: string; steps: num
 export async function visibleMarkup(page: Page): Promise<string> {
   await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
   return page.evaluate(() => {
-    const round = (s: string) => s.replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10));
+    // Numbers rounded; the serial numbers in the ids of form fields (which slide was built first) dropped.
+    const round = (s: string) => s.replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10)).replace(/\b(knots|defect)-\d+/g, "$1-N");
     const walk = (n: Node): string => {
       if (n.nodeType === Node.TEXT_NODE) return round(n.textContent ?? "");
       if (!(n instanceof Element)) return "";
@@ -77,5 +78,29 @@ export async function visibleMarkup(page: Page): Promise<string> {
       return `<${n.tagName.toLowerCase()} ${attrs}>${[...n.childNodes].map(walk).join("")}</${n.tagName.toLowerCase()}>`;
     };
     return walk(document.querySelector("section.slide:not([hidden])")!);
+  });
+}
+
+/** Where the tests expect each slide (checked against the contents in navigation.test.ts). */
+export const SLIDE = {
+  "B-Splines": 1,
+  "An Issue": 2,
+  "Option 2": 3,
+  "Piece-wise Polynomials": 4,
+  "Piece-wise Polynomials: the picture": 5,
+  Defect: 6,
+  "Free Dimensions": 7,
+  "Knot Vector": 8,
+  "Interpretation: A Small Example": 9,
+  "Pictorially, a larger example": 10,
+  "Interpretation: More Examples": 11,
+} as const;
+
+/** The text a reader sees, with each formula written as its TeX (KaTeX keeps it in an annotation). */
+export async function readText(locator: import("playwright-core").Locator): Promise<string> {
+  return locator.evaluate((el) => {
+    const copy = el.cloneNode(true) as HTMLElement;
+    copy.querySelectorAll(".katex").forEach((k) => k.replaceWith(k.querySelector("annotation")?.textContent ?? ""));
+    return (copy.textContent ?? "").replace(/\s+/g, " ").trim();
   });
 }

@@ -1,9 +1,18 @@
 import { describe, expect, it } from "vitest";
-import { deckShape, deckUrl, onScreen, SHOTS, useBrowser, visibleMarkup } from "./harness.js";
+import { deckShape, deckUrl, onScreen, SHOTS, SLIDE, useBrowser, visibleMarkup } from "./harness.js";
+
+const KV = SLIDE["Knot Vector"];
 
 const { open } = useBrowser();
 
 describe("the deck in a real browser, served from a sub-path", () => {
+  it("has the slides in the lecture's order, where the other tests expect them", async () => {
+    const { page } = await open(deckUrl("index.html"));
+    const titles = (await deckShape(page)).map((s) => s.title);
+    for (const [title, n] of Object.entries(SLIDE)) expect(titles[n - 1]).toBe(title);
+    await page.context().close();
+  });
+
   it("reaches every slide and step with the keyboard alone, in order, with no console error", async () => {
     const { page, errors } = await open(deckUrl("index.html"));
     const shape = await deckShape(page);
@@ -77,11 +86,12 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.keyboard.press("ArrowRight");
     expect(await page.evaluate(() => history.length)).toBe(length);
     await page.keyboard.press("End");
-    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 0 });
+    const last = (await onScreen(page)).slide;
+    expect(last).toBe((await deckShape(page)).length);
     await page.goBack();
     expect(await onScreen(page)).toMatchObject({ slide: 2, step: 2 });
     await page.goForward();
-    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 0 });
+    expect(await onScreen(page)).toMatchObject({ slide: last, step: 0 });
     await page.context().close();
   });
 
@@ -119,7 +129,7 @@ describe("the deck in a real browser, served from a sub-path", () => {
   });
 
   it("goes to a slide by number with G, and back to the slide seen before with Go Back", async () => {
-    const { page } = await open(deckUrl("index.html#/3"));
+    const { page } = await open(deckUrl(`index.html#/${KV}`));
     await page.keyboard.press("g");
     await page.keyboard.type("42");
     await page.keyboard.press("Enter");
@@ -128,7 +138,7 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.keyboard.press("Enter");
     expect(await onScreen(page)).toMatchObject({ slide: 1 });
     await page.locator(".nav-back").click();
-    expect(await onScreen(page)).toMatchObject({ slide: 3 });
+    expect(await onScreen(page)).toMatchObject({ slide: KV });
     await page.keyboard.press("Home");
     await page.keyboard.press("ArrowRight");
     await page.locator(".nav-back").click();
@@ -147,7 +157,7 @@ describe("the deck in a real browser, served from a sub-path", () => {
   });
 
   it("swipes between slides on a touch screen, but not while dragging a point", async () => {
-    const { page } = await open(deckUrl("index.html#/3"), { hasTouch: true, isMobile: true, viewport: { width: 844, height: 390 } });
+    const { page } = await open(deckUrl(`index.html#/${KV}`), { hasTouch: true, isMobile: true, viewport: { width: 844, height: 390 } });
     const swipe = async (fromX: number, toX: number, y: number) => {
       await page.evaluate(
         ([a, b, yy]) => {
@@ -160,14 +170,14 @@ describe("the deck in a real browser, served from a sub-path", () => {
       );
     };
     await swipe(100, 500, 370);
-    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 4 });
+    expect(await onScreen(page)).toMatchObject({ slide: KV - 1, step: 3 });
     await swipe(500, 100, 370);
-    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 0 });
+    expect(await onScreen(page)).toMatchObject({ slide: KV, step: 0 });
     await page.context().close();
   });
 
   it("fits the 16:9 stage to a projector and turns it upright on a phone held upright", async () => {
-    const projector = await open(deckUrl("index.html#/3/4"), { viewport: { width: 1280, height: 720 } });
+    const projector = await open(deckUrl(`index.html#/${KV}/4`), { viewport: { width: 1280, height: 720 } });
     const box = await projector.page.locator(".stage").boundingBox();
     expect(box!.width / box!.height).toBeCloseTo(16 / 9, 2);
     await projector.page.screenshot({ path: `${SHOTS}/projector-1280x720.png` });
@@ -184,14 +194,14 @@ describe("the deck in a real browser, served from a sub-path", () => {
 
 describe("playing the steps", () => {
   it("plays a slide's steps like a film at the chosen speed, and pauses", async () => {
-    const { page } = await open(deckUrl("index.html#/3"), { motion: true });
+    const { page } = await open(deckUrl(`index.html#/${KV}`), { motion: true });
     await page.locator("section.slide:not([hidden]) .step-speed").selectOption("2");
     await page.locator("section.slide:not([hidden]) .step-play").click();
     expect(await page.locator("section.slide:not([hidden]) .step-play").getAttribute("aria-pressed")).toBe("true");
     await expect.poll(async () => (await onScreen(page)).step, { timeout: 8000 }).toBe(4);
     await expect.poll(() => page.locator("section.slide:not([hidden]) .step-play").getAttribute("aria-pressed")).toBe("false");
     await page.locator("section.slide:not([hidden]) .step-scrubber").fill("1");
-    expect(await onScreen(page)).toMatchObject({ slide: 3, step: 1 });
+    expect(await onScreen(page)).toMatchObject({ slide: KV, step: 1 });
     expect(await page.locator("section.slide:not([hidden]) .step-name").innerText()).toBe("Step 1 of 4: No entry more than D times");
     await page.context().close();
   });

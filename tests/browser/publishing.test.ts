@@ -1,7 +1,9 @@
 import { readFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
 import { describe, expect, inject, it } from "vitest";
-import { deckShape, deckUrl, onScreen, SHOTS, useBrowser } from "./harness.js";
+import { deckShape, deckUrl, onScreen, SHOTS, SLIDE, useBrowser } from "./harness.js";
+
+const KV = SLIDE["Knot Vector"];
 
 const { open } = useBrowser();
 
@@ -13,14 +15,14 @@ describe("embedding in a course page on another origin", () => {
     const { page, errors } = await open(example(), { ready: "#log", viewport: { width: 1280, height: 1600 } });
     const log = page.locator("#log");
     await expect.poll(() => log.innerText()).toMatch(/deck: \{"type":"bspline-deck","event":"ready","slide":1,"step":0,"slideCount":\d+/);
-    await expect.poll(() => log.innerText()).toMatch(/single: \{"type":"bspline-deck","event":"ready","slide":3,/);
+    await expect.poll(() => log.innerText()).toMatch(new RegExp(`single: \\{"type":"bspline-deck","event":"ready","slide":${KV},`));
     const deck = page.frameLocator("#deck");
     expect(await deck.locator(".bar").isVisible()).toBe(false);
     await page.locator("#slide").fill("2");
     await page.locator("#step").fill("3");
     await page.locator("#go").click();
     await expect.poll(() => log.innerText()).toMatch(/"event":"slidechange","slide":2,"step":3/);
-    await expect.poll(() => page.locator("#where").innerText()).toBe("slide 2 of 3, step 3 of 4: An Issue");
+    await expect.poll(() => page.locator("#where").innerText()).toMatch(/^slide 2 of \d+, step 3 of 4: An Issue$/);
     await page.locator("[data-call=next]").click();
     await expect.poll(() => log.innerText()).toMatch(/"event":"stepchange","slide":2,"step":4/);
     expect(await deck.locator("section.slide:not([hidden]) h2").innerText()).toBe("An Issue");
@@ -100,8 +102,8 @@ describe("printing", () => {
     expect(Number(await page.locator("#print").getAttribute("data-pages"))).toBe(expected);
     expect(await page.locator(".print-page").count()).toBe(expected);
     const footers = await page.locator(".print-footer").allInnerTexts();
-    expect(footers[1]).toBe("2 / 3 · step 0 of 4");
-    expect(footers[2]).toBe("2 / 3 · step 1 of 4: Option 1: one Bézier curve");
+    expect(footers[1]).toBe(`2 / ${shape.length} · step 0 of 4`);
+    expect(footers[2]).toBe(`2 / ${shape.length} · step 1 of 4: Option 1: one Bézier curve`);
     await page.emulateMedia({ media: "print" });
     const pdf = await page.pdf({ width: "1280px", height: "720px", printBackground: true, preferCSSPageSize: true });
     const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
@@ -127,7 +129,7 @@ describe("the single HTML file", () => {
     expect(html).not.toMatch(/<script[^>]+src=/);
     expect(html).not.toMatch(/<link[^>]+stylesheet/);
     expect(html).toMatch(/data:font\/woff2;base64/);
-    const { page, errors } = await open(`${pathToFileURL(file).href}#/3/4`);
+    const { page, errors } = await open(`${pathToFileURL(file).href}#/${KV}/4`);
     const requests: string[] = [];
     page.on("request", (r) => requests.push(r.url()));
     expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 4 });
