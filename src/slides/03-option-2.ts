@@ -40,7 +40,7 @@ export const option2: SlideSpec = {
   build(root, ctx) {
     const { text, figure } = columns(root, "figure");
     root.classList.add("dense");
-    para(text, "Option 2: several Bézier curves $C_1, C_2, C_3$ joined end to end at $p_1, \ldots, p_4$.");
+    para(text, "Option 2: several Bézier curves $C_1, C_2, C_3$ joined end to end at $p_1, \\ldots, p_4$.");
     para(text, "A good option, except that continuity at the junction points poses some problems.", 1);
     para(text, "$C^0$-continuity is easy to impose: make the last control point of $C_1$ the first of $C_2$. Here they are one point, so dragging keeps $C^0$.", 1);
     para(text, "At a junction, the end tangent of one piece meets the start tangent of the next (drawn at a third of their length).", 2);

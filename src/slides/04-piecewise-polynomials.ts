@@ -43,7 +43,7 @@ export const piecewisePolynomials: SlideSpec = {
     function draw(): void {
       const s = spline();
       fig.draw(s);
-      fig.frame.svg.classed("hide-graph", step < 2).classed("hide-polygon", step < 2);
+      fig.frame.svg.classed("hide-breaks", step < 1).classed("hide-graph", step < 2).classed("hide-polygon", step < 2);
       const alphas = distinctKnots(s.knots, s.degree);
       caption.textContent = `Here D = 3 and k = ${alphas.length}: α = (${alphas.join(", ")}), so ${alphas.length - 1} cubics p₁, …, p${"₀₁₂₃₄₅₆₇₈₉"[alphas.length - 1]}, each in its own colour. Drag the control values to change f.`;
       fig.frame.describe(

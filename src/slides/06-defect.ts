@@ -64,6 +64,7 @@ export const defect: SlideSpec = {
     );
 
     const f = frame(figure, { width: 620, height: 400, x: [0, 2], y: [-1.5, 3.5], label: "", layers: ["axes", "extension", "graph", "polygon"], margin: { top: 16, right: 16, bottom: 26, left: 40 } });
+    f.svg.classed("clip", true);
     const ax = axes(f.layer("axes"), { x: f.x, y: f.y, xTicks: [0, 0.5, 1, 1.5, 2], yLabel: "f" });
     const polygon = controlPolygon(f.layer("polygon"), {
       x: f.x,

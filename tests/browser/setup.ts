@@ -4,7 +4,7 @@
  * tests) and starts one headless Chromium that every test file connects to.
  */
 import { createServer, type Server } from "node:http";
-import { readFile, stat } from "node:fs/promises";
+import { readFile, rm, stat } from "node:fs/promises";
 import { extname, join, normalize, resolve } from "node:path";
 import { build } from "vite";
 import { chromium, type BrowserServer } from "playwright-core";
@@ -81,6 +81,8 @@ export const CHROMIUM_ARGS = [
 ];
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
+  // Screenshots of this run only.
+  await rm(resolve(root, "test-results/screenshots"), { recursive: true, force: true });
   const quiet = { root, logLevel: "warn" as const, configFile: resolve(root, "vite.config.ts") };
   await build({ ...quiet, mode: "production" });
   await build({ ...quiet, mode: "single" });
