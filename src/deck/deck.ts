@@ -152,6 +152,10 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
         if (index + 1 === current.slide) writeHash(false);
       },
       announce,
+      replay: () => {
+        const b = built[index];
+        if (index + 1 === current.slide && b?.controls?.playing() === true) showStep(index + 1, 1, true);
+      },
       linkTo: (title) => {
         const i = slides.findIndex((s) => s.title === title);
         return i < 0 ? "#/1" : formatHash(i + 1, 0);

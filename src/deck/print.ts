@@ -23,7 +23,7 @@ export function buildPrint(container: HTMLElement, slides: readonly SlideSpec[])
       foot.textContent = `${i + 1} / ${slides.length}${spec.steps.length > 0 ? ` · step ${step} of ${spec.steps.length}${step > 0 ? `: ${spec.steps[step - 1]}` : ""}` : ""}`;
       page.append(h, body, foot);
       container.append(page);
-      const context: SlideContext = { duration: () => 0, stateChanged: () => {}, announce: () => {}, linkTo: () => "#" };
+      const context: SlideContext = { duration: () => 0, stateChanged: () => {}, announce: () => {}, linkTo: () => "#", replay: () => {} };
       spec.build(body, context).show(step, false);
       pages++;
     }

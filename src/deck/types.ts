@@ -23,6 +23,8 @@ export interface SlideContext {
   announce(message: string): void;
   /** Link to another slide of the deck, by its title. */
   linkTo(title: string): string;
+  /** The slide's input changed while its steps play: play them again from the first step. */
+  replay(): void;
 }
 
 /** A built slide. Every method derives what is shown from (edited state, step): no hidden history. */

@@ -21,6 +21,8 @@ export interface FunctionFigureOptions {
   order?: number;
   yLabel?: string;
   margin?: { top: number; right: number; bottom: number; left: number };
+  /** More layers, drawn above the graph and the polygon, for the slide's own marks. */
+  layers?: readonly string[];
 }
 
 /**
@@ -39,7 +41,7 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
     x: [0, 1],
     y: o.yDomain,
     label: "",
-    layers: ["axes", "breaks", "graph", "polygon"],
+    layers: ["axes", "breaks", "graph", "polygon", ...(o.layers ?? [])],
     margin: o.margin ?? { top: 14, right: 16, bottom: 26, left: 40 },
   });
   const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yLabel: o.yLabel ?? "f", yTicks: 4 });

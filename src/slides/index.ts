@@ -11,6 +11,20 @@ import { knotVector } from "./08-knot-vector.js";
 import { smallExample } from "./09-small-example.js";
 import { largerExample } from "./10-larger-example.js";
 import { moreExamples } from "./11-more-examples.js";
+import { grevilleAbscissa } from "./12-greville-abscissa.js";
+import { reCap } from "./13-re-cap.js";
+import { deCasteljauSlide } from "./14-de-casteljau.js";
+import { generalCase } from "./15-general-case.js";
+import { controlPolygonSlide } from "./16-control-polygon.js";
+import { knotInsertion } from "./17-knot-insertion.js";
+import { pictorially } from "./18-pictorially.js";
+import { evaluation } from "./19-evaluation.js";
+import { bezierCase } from "./20-bezier-case.js";
+import { simpleGeneralCase } from "./21-simple-general-case.js";
+import { properties } from "./22-properties.js";
+import { basisFunctions, basisFunctionsAny } from "./23-basis-functions.js";
+import { decoupling, decouplingInsertions, decouplingPieces } from "./25-decoupling.js";
+import { wrapUp } from "./28-wrap-up.js";
 
 export const slides: readonly SlideSpec[] = [
   title,
@@ -24,4 +38,21 @@ export const slides: readonly SlideSpec[] = [
   smallExample,
   largerExample,
   moreExamples,
+  grevilleAbscissa,
+  reCap,
+  deCasteljauSlide,
+  generalCase,
+  controlPolygonSlide,
+  knotInsertion,
+  pictorially,
+  evaluation,
+  bezierCase,
+  simpleGeneralCase,
+  properties,
+  basisFunctions,
+  basisFunctionsAny,
+  decoupling,
+  decouplingInsertions,
+  decouplingPieces,
+  wrapUp,
 ];

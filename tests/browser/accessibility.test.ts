@@ -25,7 +25,8 @@ describe("accessibility", () => {
         await page.waitForFunction(([s, k]) => document.querySelector(".deck")?.getAttribute("data-slide") === String(s) && document.querySelector(".deck")?.getAttribute("data-step") === String(k), [i + 1, step]);
         const violations = await page.evaluate(async () => {
           const axe = (window as unknown as { axe: { run(c: unknown, o: unknown): Promise<{ violations: Violation[] }> } }).axe;
-          const result = await axe.run(document, { resultTypes: ["violations"] });
+          // The slide on screen and the deck's bar (hidden slides are out of reach of everyone).
+          const result = await axe.run({ include: [["section.slide:not([hidden])"], [".bar"]] }, { resultTypes: ["violations"] });
           return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.map((n) => ({ target: n.target })) }));
         });
         for (const v of violations) {
@@ -35,7 +36,7 @@ describe("accessibility", () => {
     }
     expect(found).toEqual([]);
     await page.context().close();
-  });
+  }, 300_000);
 
   it("announces the slide change once, names every figure by what it shows, and moves focus to the new title", async () => {
     const { page } = await open(deckUrl("index.html#/1"));

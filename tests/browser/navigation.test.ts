@@ -118,7 +118,9 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.keyboard.press("o");
     await expect.poll(() => page.locator(".contents-dialog").getAttribute("open")).not.toBeNull();
     await page.keyboard.type("knot");
-    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual(["Knot Vector"]);
+    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual(["Knot Vector", "The Knot Insertion", "Basis Functions: any knot vector"]);
+    await page.keyboard.type(" v");
+    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual(["Knot Vector", "Basis Functions: any knot vector"]);
     await page.keyboard.press("Enter");
     expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 0 });
     await page.keyboard.press("Escape");

@@ -1,0 +1,61 @@
+import type { ScaleLinear } from "d3-scale";
+import type { InsertionWeight } from "../kernel/index.js";
+import type { XY } from "./controlPolygon.js";
+import { formatFraction } from "./fraction.js";
+import { r2, type G } from "./frame.js";
+import { tween } from "./motion.js";
+
+export interface InsertionFrame {
+  /** The polygon before the insertion, as drawn (for a function: [xi_i, p_i]). */
+  before: readonly XY[];
+  /** The polygon after it. */
+  after: readonly XY[];
+  /** The kernel's trace: which old points each new one combines, with which weight. */
+  weights: readonly InsertionWeight[];
+}
+
+/**
+ * One knot insertion drawn from the kernel's trace: the old polygon dashed, the new one solid;
+ * each new point that is a true combination slides from its left old neighbour into place along
+ * the old edge, labelled with its convex weights as exact fractions.
+ */
+export function insertionLayer(g: G, o: { x: ScaleLinear<number, number>; y: ScaleLinear<number, number>; labels?: boolean }): {
+  draw(frame: InsertionFrame | null, ms: number): void;
+} {
+  const oldLine = g.append("polyline").attr("class", "old-polygon");
+  const newLine = g.append("polyline").attr("class", "new-polygon");
+  const points = g.append("g").attr("class", "new-points");
+  const px = (p: XY) => `${r2(o.x(p[0]))},${r2(o.y(p[1]))}`;
+  return {
+    draw(frame, ms) {
+      if (frame === null) {
+        oldLine.attr("points", "");
+        newLine.attr("points", "");
+        points.selectAll("*").remove();
+        return;
+      }
+      oldLine.attr("points", frame.before.map(px).join(" "));
+      newLine.attr("points", frame.after.map(px).join(" "));
+      const data = frame.weights.map((w, i) => ({ w, at: frame.after[i]!, from: frame.before[w.left]!, mixed: w.left !== w.right }));
+      const sel = points
+        .selectAll<SVGGElement, (typeof data)[number]>("g.q")
+        .data(data)
+        .join((enter) => {
+          const e = enter.append("g").attr("class", "q");
+          e.append("circle").attr("r", 6);
+          e.append("text").attr("class", "weight-label").attr("text-anchor", "middle");
+          return e;
+        })
+        .classed("mixed", (d) => d.mixed);
+      const circles = sel.select<SVGCircleElement>("circle");
+      // Mixed points start where their left neighbour was and slide into place.
+      if (ms > 0) circles.filter((d) => d.mixed).attr("cx", (d) => r2(o.x(d.from[0]))).attr("cy", (d) => r2(o.y(d.from[1])));
+      tween(circles, ms, { cx: (d) => r2(o.x(d.at[0])), cy: (d) => r2(o.y(d.at[1])) });
+      sel
+        .select("text")
+        .attr("x", (d) => r2(o.x(d.at[0])))
+        .attr("y", (d) => r2(o.y(d.at[1]) - 14))
+        .text((d) => (o.labels === false || !d.mixed ? "" : `${formatFraction(1 - d.w.weight)}·p${d.w.left + 1} + ${formatFraction(d.w.weight)}·p${d.w.right + 1}`));
+    },
+  };
+}

@@ -1,0 +1,69 @@
+import type { ScaleLinear } from "d3-scale";
+import { formatFraction } from "./fraction.js";
+import { r2, type G } from "./frame.js";
+
+/**
+ * A parameter t on the axis: a triangle to drag with a pointer, or to move with the arrow keys
+ * once focused (Shift for big moves); a vertical line marks it in the figure.
+ */
+export function parameterMarker(
+  g: G,
+  o: { x: ScaleLinear<number, number>; baseline: number; top: number; name?: string; onMove(t: number): void; onEnd?(): void; snap?: (t: number) => number },
+): { draw(t: number): void } {
+  const name = o.name ?? "t";
+  // A figure holding a control to focus is a group, not a picture.
+  g.node()?.ownerSVGElement?.setAttribute("role", "group");
+  const line = g.append("line").attr("class", "parameter-line");
+  const handle = g
+    .append("g")
+    .attr("class", "parameter-handle")
+    .attr("tabindex", 0)
+    .attr("role", "slider")
+    .attr("data-drag", "")
+    .attr("aria-label", `the parameter ${name}`);
+  handle.append("path").attr("d", "M0,0 L-9,16 L9,16 Z");
+  const label = handle.append("text").attr("y", 32).attr("text-anchor", "middle");
+  let current = 0;
+  const clamp = (t: number) => {
+    const [lo, hi] = o.x.domain() as [number, number];
+    return Math.min(hi, Math.max(lo, o.snap ? o.snap(t) : t));
+  };
+  const node = handle.node()!;
+  node.addEventListener("pointerdown", (e) => {
+    e.preventDefault();
+    e.stopPropagation();
+    node.setPointerCapture(e.pointerId);
+    node.focus({ preventScroll: true });
+    const svg = node.ownerSVGElement!;
+    const move = (ev: PointerEvent) => {
+      const m = svg.getScreenCTM();
+      if (m === null) return;
+      o.onMove(clamp(o.x.invert(new DOMPoint(ev.clientX, ev.clientY).matrixTransform(m.inverse()).x)));
+    };
+    const up = () => {
+      node.removeEventListener("pointermove", move);
+      node.removeEventListener("pointerup", up);
+      o.onEnd?.();
+    };
+    node.addEventListener("pointermove", move);
+    node.addEventListener("pointerup", up);
+  });
+  node.addEventListener("keydown", (e) => {
+    if (e.key !== "ArrowLeft" && e.key !== "ArrowRight") return;
+    e.preventDefault();
+    e.stopPropagation();
+    const [lo, hi] = o.x.domain() as [number, number];
+    const step = ((e.shiftKey ? 0.1 : 0.01) * (hi - lo)) * (e.key === "ArrowLeft" ? -1 : 1);
+    o.onMove(clamp(current + step));
+    o.onEnd?.();
+  });
+  return {
+    draw(t) {
+      current = t;
+      const x = r2(o.x(t));
+      line.attr("x1", x).attr("x2", x).attr("y1", o.top).attr("y2", o.baseline);
+      handle.attr("transform", `translate(${x},${o.baseline})`).attr("aria-valuenow", t).attr("aria-valuetext", `${name} = ${formatFraction(t)}`);
+      label.text(`${name} = ${formatFraction(t)}`);
+    },
+  };
+}

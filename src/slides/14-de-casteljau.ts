@@ -1,0 +1,93 @@
+import { controlPolygon, type XY } from "../figures/controlPolygon.js";
+import { curveLayer } from "../figures/curve.js";
+import { fixed, formatFraction } from "../figures/fraction.js";
+import { frame, r2 } from "../figures/frame.js";
+import type { SlideSpec } from "../deck/types.js";
+import { deCasteljau } from "../kernel/index.js";
+import { bezierKnots } from "./12-greville-abscissa.js";
+import { columns, para, reveal } from "./layout.js";
+
+const POINTS: XY[] = [[0.5, 0.5], [1.5, 3.5], [5.5, 3.6], [7.5, 0.7]];
+
+export const deCasteljauSlide: SlideSpec = {
+  title: "The de Casteljau procedure",
+  pages: "14",
+  steps: ["The first level", "The second level", "The third level: f(t)"],
+  build(root, ctx) {
+    const { text, figure } = columns(root, "even");
+    root.classList.add("dense");
+    para(text, "To evaluate the Bézier curve at $t$: interpolate between each two neighbours of the polygon in the ratio $t : 1-t$, then between the new points, and so on, until one point is left. That point is $f(t)$.");
+    const status = para(text, "");
+    status.classList.add("eval-status");
+    para(text, "With $n + 1$ control points this takes $n(n+1)/2$ interpolations: here 6. Drag $t$, the points, or step through the levels.").classList.add("caption");
+    const slider = document.createElement("label");
+    slider.className = "t-slider";
+    slider.innerHTML = `t <input type="range" min="0" max="1" step="0.01" value="0.4"> <output></output>`;
+    text.append(slider);
+    const input = slider.querySelector("input")!;
+    let t = 0.4;
+    let step = 0;
+    let points = POINTS.map((p) => [...p] as XY);
+    const f = frame(figure, { width: 620, height: 440, x: [0, 8], y: [0, 4], label: "", layers: ["curve", "levels", "polygon"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
+    const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 80 });
+    const polygon = controlPolygon(f.layer("polygon"), {
+      x: f.x,
+      y: f.y,
+      clamp: { x: [0, 8], y: [0, 4] },
+      label: (i, p) => `p${i} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
+      onMove(i, to) {
+        points = points.map((p, j) => (j === i ? to : p));
+        draw();
+      },
+      onEnd: () => ctx.stateChanged(),
+    });
+    input.addEventListener("input", () => {
+      t = Number(input.value);
+      draw();
+      ctx.replay();
+    });
+    input.addEventListener("change", () => ctx.stateChanged());
+
+    function draw(): void {
+      input.value = String(t);
+      slider.querySelector("output")!.textContent = formatFraction(t);
+      curve.draw({ degree: 3, knots: bezierKnots(3), points });
+      polygon.draw(points);
+      const dc = deCasteljau(points, t);
+      const levels = dc.levels.slice(1, step + 1).map((l, k) => ({ l, k }));
+      const lv = f.layer("levels").selectAll<SVGGElement, (typeof levels)[number]>("g.level").data(levels).join((e) => {
+        const g = e.append("g").attr("class", "level");
+        g.append("polyline");
+        return g;
+      });
+      lv.classed("final", (d) => d.l.length === 1);
+      lv.select("polyline").attr("points", (d) => d.l.map((p) => `${r2(f.x(p[0]!))},${r2(f.y(p[1]!))}`).join(" "));
+      lv.selectAll<SVGCircleElement, number[]>("circle").data((d) => d.l).join("circle").attr("r", (p) => (dc.levels[dc.levels.length - 1]![0] === p ? 8 : 5)).attr("cx", (p) => r2(f.x(p[0]!))).attr("cy", (p) => r2(f.y(p[1]!)));
+      const made = dc.levels.slice(1, step + 1).reduce((s, l) => s + l.length, 0);
+      status.textContent =
+        step === 0
+          ? `t = ${formatFraction(t)}: four control points, three levels to go.`
+          : step < 3
+            ? `Level ${step}: ${dc.levels[step]!.length} points, ${made} interpolations so far.`
+            : `Level 3: one point, f(${formatFraction(t)}) = (${fixed(dc.value[0]!)}, ${fixed(dc.value[1]!)}), after ${dc.interpolations} interpolations.`;
+      f.describe(`de Casteljau's construction on a cubic at t = ${formatFraction(t)}: ${status.textContent}`);
+    }
+
+    return {
+      show(k) {
+        step = k;
+        reveal(root, k);
+        draw();
+      },
+      state: () => (t === 0.4 ? {} : { t: String(t) }),
+      restore(params) {
+        const v = params.get("t");
+        if (v === null) return null;
+        const x = Number(v);
+        if (!Number.isFinite(x) || x < 0 || x > 1) return `The parameter in this link ("${v}") must be a number from 0 to 1; the slide shows t = 0.4.`;
+        t = x;
+        return null;
+      },
+    };
+  },
+};

@@ -1,0 +1,31 @@
+import type { SlideSpec } from "../deck/types.js";
+import { para } from "./layout.js";
+
+/** The lecture's list of what it left out, each with where the deck goes further (or that it does not). */
+export const wrapUp: SlideSpec = {
+  title: "Wrap-Up",
+  pages: "28",
+  steps: [],
+  build(root, ctx) {
+    root.classList.add("wrap-up");
+    para(root, "This covers our discussion of splines. See my notes for much of the mathematics behind it. Things missing:");
+    const items: [string, string][] = [
+      ["End Conditions.", "Not in this deck. Every knot vector here has its ends repeated exactly D times, so the curve starts at its first control point and ends at its last."],
+      [
+        "Subdivision.",
+        `Not as its own page, but its engine is here: inserting knots refines the polygon without changing the curve (<a href="${ctx.linkTo("The Knot Insertion")}">The Knot Insertion</a>), and inserting every knot D times cuts the curve into Bézier pieces (<a href="${ctx.linkTo("Decoupling: the insertions")}">Decoupling</a>).`,
+      ],
+      ["Use in tensor-product surfaces.", "Not in this deck."],
+      [
+        "Plot of the basis functions.",
+        `Now in the deck: <a href="${ctx.linkTo("Basis Functions")}">Basis Functions</a> plots those of [0,0,1,2,2], and <a href="${ctx.linkTo("Basis Functions: any knot vector")}">the next page</a> those of any knot vector you type.`,
+      ],
+    ];
+    const list = document.createElement("ul");
+    list.className = "wrap-list";
+    list.innerHTML = items.map(([what, where]) => `<li><strong>${what}</strong> ${where}</li>`).join("");
+    root.append(list);
+    para(root, "Every figure of this deck is drawn by one small spline kernel; press O for the contents, or Home to start again.").classList.add("caption");
+    return { show() {} };
+  },
+};
