@@ -94,6 +94,23 @@ export const SLIDE = {
   "Interpretation: A Small Example": 9,
   "Pictorially, a larger example": 10,
   "Interpretation: More Examples": 11,
+  "Greville Abscissa": 12,
+  "Re-Cap": 13,
+  "The de Casteljau procedure": 14,
+  "The General Case": 15,
+  "The Control Polygon": 16,
+  "The Knot Insertion": 17,
+  Pictorially: 18,
+  Evaluation: 19,
+  "The Bezier Case": 20,
+  "A Simple general Case": 21,
+  Properties: 22,
+  "Basis Functions": 23,
+  "Basis Functions: any knot vector": 24,
+  Decoupling: 25,
+  "Decoupling: the insertions": 26,
+  "Decoupling: the Bézier pieces": 27,
+  "Wrap-Up": 28,
 } as const;
 
 /** The text a reader sees, with each formula written as its TeX (KaTeX keeps it in an annotation). */
