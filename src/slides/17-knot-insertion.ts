@@ -51,7 +51,7 @@ export const knotInsertion: SlideSpec = {
     let t = 2;
     let step = 0;
     const base: Spline = { degree: 3, knots: O, points: O_VALUES.map((v) => [v]) };
-    const fig = functionFigure(figure, { width: 640, height: 360, yDomain: [-0.5, 3.5], readonly: true, onChange: () => {}, layers: ["insertion", "marks"] });
+    const fig = functionFigure(figure, { width: 640, height: 280, yDomain: [-0.5, 3.5], readonly: true, onChange: () => {}, layers: ["insertion", "marks"] });
     const f = fig.frame;
     const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
     const axisFrame = frame(figure, { width: 640, height: 110, x: [0, 4], y: [0, 1], label: "The knot axis: click it to insert a knot elsewhere", layers: ["axis", "gr"], margin: { top: 8, right: 16, bottom: 8, left: 40 } });
