@@ -4,7 +4,7 @@ import { frame } from "../figures/frame.js";
 import { knotAxis } from "../figures/knotAxis.js";
 import type { SlideSpec } from "../deck/types.js";
 import { dimension, type Spline } from "../kernel/index.js";
-import { decodePoints, encodePoints } from "./layout.js";
+import { pointsLink } from "./layout.js";
 
 const KNOTS = [0, 0, 0, 1, 2, 3, 4, 4, 4];
 const DEFAULT: XY[] = [[0.4, 1.2], [1.2, 3.6], [2.6, 0.6], [4, 3.3], [5.4, 0.9], [6.8, 3.4], [7.6, 1.6]];
@@ -50,16 +50,7 @@ export const title: SlideSpec = {
     draw();
     return {
       show: () => draw(),
-      state: () => (encodePoints(points) === encodePoints(DEFAULT) ? {} : { p: encodePoints(points) }),
-      restore(params) {
-        const p = params.get("p");
-        if (p === null) return null;
-        const decoded = decodePoints(p, 2);
-        if (decoded === null || decoded.length !== DEFAULT.length) return "The points in this link could not be read; the title slide shows its own.";
-        points = decoded as XY[];
-        draw();
-        return null;
-      },
+      ...pointsLink(() => points, (p) => ((points = p), draw()), DEFAULT),
     };
   },
 };

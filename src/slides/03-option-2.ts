@@ -4,7 +4,7 @@ import { frame, r2 } from "../figures/frame.js";
 import { pieceColour } from "../figures/palette.js";
 import type { SlideSpec } from "../deck/types.js";
 import { derivativeAt, type Spline } from "../kernel/index.js";
-import { columns, decodePoints, encodePoints, para, reveal, toolbar } from "./layout.js";
+import { columns, para, pointsLink, reveal, toolbar } from "./layout.js";
 
 /** Three cubic Bezier pieces end to end: piece i has the points 3i..3i+3; p_1..p_4 are 0, 3, 6, 9. */
 const DEFAULT: XY[] = [
@@ -137,15 +137,7 @@ export const option2: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => (encodePoints(points) === encodePoints(DEFAULT) ? {} : { p: encodePoints(points) }),
-      restore(params) {
-        const p = params.get("p");
-        if (p === null) return null;
-        const decoded = decodePoints(p, 2);
-        if (decoded === null || decoded.length !== DEFAULT.length) return `The points in this link could not be read (Option 2 needs ${DEFAULT.length} pairs x,y); it shows its own.`;
-        points = decoded as XY[];
-        return null;
-      },
+      ...pointsLink(() => points, (p) => (points = p), DEFAULT),
     };
   },
 };

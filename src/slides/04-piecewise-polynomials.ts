@@ -1,7 +1,7 @@
 import { functionFigure } from "../figures/functionFigure.js";
 import type { SlideSpec } from "../deck/types.js";
 import { breakpoints, distinctKnots, type Spline } from "../kernel/index.js";
-import { columns, decodeValues, encodeValues, para, reveal, toolbar } from "./layout.js";
+import { columns, para, reveal, toolbar, valuesLink } from "./layout.js";
 
 /** Degree 3 on [0, 3]: breakpoints 0 < 1 < 2 < 3, defect 2 at 1 (C¹) and 1 at 2 (C²). */
 export const PIECEWISE_KNOTS = [0, 0, 0, 1, 1, 2, 3, 3, 3];
@@ -57,14 +57,7 @@ export const piecewisePolynomials: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => (encodeValues(values) === encodeValues(PIECEWISE_VALUES) ? {} : { v: encodeValues(values) }),
-      restore(params) {
-        const v = decodeValues(params.get("v"), PIECEWISE_VALUES.length);
-        if (v === undefined) return null;
-        if (v === null) return `The control values in this link could not be read (${PIECEWISE_VALUES.length} numbers); the slide shows its own.`;
-        values = v;
-        return null;
-      },
+      ...valuesLink(() => values, (v) => (values = v), PIECEWISE_VALUES),
     };
   },
 };

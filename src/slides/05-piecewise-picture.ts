@@ -5,7 +5,7 @@ import { pieceSamples } from "../figures/piecewiseGraph.js";
 import type { SlideSpec } from "../deck/types.js";
 import { breakpoints, type Spline } from "../kernel/index.js";
 import { PIECEWISE_KNOTS, PIECEWISE_VALUES } from "./04-piecewise-polynomials.js";
-import { columns, decodeValues, encodeValues, para, reveal, toolbar } from "./layout.js";
+import { columns, para, reveal, toolbar, valuesLink } from "./layout.js";
 
 const ORDERS = ["f", "f′", "f″"] as const;
 
@@ -75,14 +75,7 @@ export const piecewisePicture: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => (encodeValues(values) === encodeValues(PIECEWISE_VALUES) ? {} : { v: encodeValues(values) }),
-      restore(params) {
-        const v = decodeValues(params.get("v"), PIECEWISE_VALUES.length);
-        if (v === undefined) return null;
-        if (v === null) return `The control values in this link could not be read (${PIECEWISE_VALUES.length} numbers); the slide shows its own.`;
-        values = v;
-        return null;
-      },
+      ...valuesLink(() => values, (v) => (values = v), PIECEWISE_VALUES),
     };
   },
 };

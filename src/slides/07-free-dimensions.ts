@@ -6,7 +6,7 @@ import { pieceColour } from "../figures/palette.js";
 import type { SlideSpec } from "../deck/types.js";
 import { countDimension, dimension } from "../kernel/index.js";
 import { EXAMPLES } from "./08-knot-vector.js";
-import { columns, para, reveal, toolbar } from "./layout.js";
+import { columns, knotVectorLink, para, reveal, toolbar } from "./layout.js";
 
 const DEFAULT: KnotVectorValue = { knots: [0, 0, 0, 1, 2, 2, 4, 4, 4], degree: 3 };
 
@@ -92,14 +92,7 @@ export const freeDimensions: SlideSpec = {
         reveal(root, k);
         draw(animate);
       },
-      state: () =>
-        value.knots.join(",") === DEFAULT.knots.join(",") && value.degree === DEFAULT.degree ? {} : { knots: value.knots.join(","), degree: String(value.degree) },
-      restore(params) {
-        const knots = params.get("knots");
-        if (knots === null) return null;
-        const problems = editor.set(knots.split(",").map(Number), Number(params.get("degree") ?? "3"));
-        return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
-      },
+      ...knotVectorLink(editor, DEFAULT),
     };
   },
 };

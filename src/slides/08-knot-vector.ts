@@ -5,7 +5,7 @@ import { knotEditor, type KnotExample, type KnotVectorValue } from "../figures/k
 import { tex } from "../figures/math.js";
 import type { SlideSpec } from "../deck/types.js";
 import { breakpoints, checkKnots, dimension, knotRuns } from "../kernel/index.js";
-import { columns, para, reveal, toolbar } from "./layout.js";
+import { columns, knotVectorLink, para, reveal, toolbar } from "./layout.js";
 
 /** The lecture's examples, as printed ("D" breaks the lecture's own rules). */
 export const EXAMPLES: readonly KnotExample[] = [
@@ -117,15 +117,7 @@ export const knotVector: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () =>
-        value.knots.join(",") === DEFAULT.knots.join(",") && value.degree === DEFAULT.degree ? {} : { knots: value.knots.join(","), degree: String(value.degree) },
-      restore(params) {
-        const knots = params.get("knots");
-        if (knots === null) return null;
-        const degree = Number(params.get("degree") ?? "3");
-        const problems = editor.set(knots.split(",").map(Number), degree);
-        return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
-      },
+      ...knotVectorLink(editor, DEFAULT),
     };
   },
 };

@@ -2,7 +2,7 @@ import { functionFigure } from "../figures/functionFigure.js";
 import { tex } from "../figures/math.js";
 import type { SlideSpec } from "../deck/types.js";
 import { countDimension, polynomialPieces, type Relation, type Spline } from "../kernel/index.js";
-import { columns, decodeValues, encodeValues, para, reveal, toolbar } from "./layout.js";
+import { columns, para, reveal, toolbar, valuesLink } from "./layout.js";
 
 const KNOTS = [0, 0, 1, 2, 2];
 const DEGREE = 2;
@@ -79,14 +79,7 @@ export const smallExample: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => (encodeValues(values) === encodeValues(VALUES) ? {} : { v: encodeValues(values) }),
-      restore(params) {
-        const v = decodeValues(params.get("v"), VALUES.length);
-        if (v === undefined) return null;
-        if (v === null) return `The control values in this link could not be read (${VALUES.length} numbers); the slide shows its own.`;
-        values = v;
-        return null;
-      },
+      ...valuesLink(() => values, (v) => (values = v), VALUES),
     };
   },
 };

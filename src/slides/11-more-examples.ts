@@ -6,7 +6,7 @@ import type { SlideSpec } from "../deck/types.js";
 import { dimension } from "../kernel/index.js";
 import { describeSpace } from "./describe.js";
 import { EXAMPLES } from "./08-knot-vector.js";
-import { columns, para, reveal } from "./layout.js";
+import { columns, knotVectorLink, para, reveal } from "./layout.js";
 
 const NAMES = ["S", "O", "A", "B"];
 
@@ -87,14 +87,7 @@ export const moreExamples: SlideSpec = {
       show(k) {
         reveal(root, k);
       },
-      state: () =>
-        value.knots.join(",") === DEFAULT.knots.join(",") && value.degree === DEFAULT.degree ? {} : { knots: value.knots.join(","), degree: String(value.degree) },
-      restore(params) {
-        const knots = params.get("knots");
-        if (knots === null) return null;
-        const problems = editor.set(knots.split(",").map(Number), Number(params.get("degree") ?? "3"));
-        return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
-      },
+      ...knotVectorLink(editor, DEFAULT),
     };
   },
 };

@@ -5,7 +5,7 @@ import { curveLayer } from "../figures/curve.js";
 import { frame } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
 import { bezierKnots } from "./12-greville-abscissa.js";
-import { columns, decodePoints, encodePoints, para } from "./layout.js";
+import { columns, para, pointsLink } from "./layout.js";
 
 const POINTS: XY[] = [[0.5, 0.5], [1.5, 3.5], [5.5, 3.6], [7.5, 0.7]];
 
@@ -56,15 +56,7 @@ export const reCap: SlideSpec = {
     draw();
     return {
       show: () => draw(),
-      state: () => (encodePoints(points) === encodePoints(POINTS) ? {} : { p: encodePoints(points) }),
-      restore(params) {
-        const p = params.get("p");
-        if (p === null) return null;
-        const decoded = decodePoints(p, 2);
-        if (decoded === null || decoded.length !== 4) return "The points in this link could not be read (4 pairs x,y); the slide shows its own.";
-        points = decoded as XY[];
-        return null;
-      },
+      ...pointsLink(() => points, (p) => (points = p), POINTS),
     };
   },
 };

@@ -7,7 +7,7 @@ import { tween } from "../figures/motion.js";
 import type { SlideSpec } from "../deck/types.js";
 import { breakpoints, greville, knotRuns } from "../kernel/index.js";
 import { EXAMPLES } from "./08-knot-vector.js";
-import { columns, para, reveal } from "./layout.js";
+import { columns, knotVectorLink, para, reveal } from "./layout.js";
 
 const DEFAULT: KnotVectorValue = { knots: [0, 0, 0, 2, 4, 4, 4], degree: 3 };
 
@@ -98,13 +98,7 @@ export const generalCase: SlideSpec = {
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      state: () => (value.knots.join(",") === DEFAULT.knots.join(",") && value.degree === DEFAULT.degree ? {} : { knots: value.knots.join(","), degree: String(value.degree) }),
-      restore(params) {
-        const knots = params.get("knots");
-        if (knots === null) return null;
-        const problems = editor.set(knots.split(",").map(Number), Number(params.get("degree") ?? "3"));
-        return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
-      },
+      ...knotVectorLink(editor, DEFAULT),
     };
   },
 };

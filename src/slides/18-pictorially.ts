@@ -6,7 +6,7 @@ import { tex } from "../figures/math.js";
 import type { SlideSpec } from "../deck/types.js";
 import { insertKnot, type Spline } from "../kernel/index.js";
 import { O, etaTex, qTex } from "./17-knot-insertion.js";
-import { columns, decodePoints, encodePoints, para, reveal } from "./layout.js";
+import { columns, para, pointsLink, reveal } from "./layout.js";
 
 const POINTS: XY[] = [[0.5, 0.6], [1.6, 3.3], [4.0, 3.6], [6.3, 1.0], [7.5, 2.9]];
 
@@ -67,15 +67,7 @@ export const pictorially: SlideSpec = {
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      state: () => (encodePoints(points) === encodePoints(POINTS) ? {} : { p: encodePoints(points) }),
-      restore(params) {
-        const p = params.get("p");
-        if (p === null) return null;
-        const decoded = decodePoints(p, 2);
-        if (decoded === null || decoded.length !== 5) return "The points in this link could not be read (5 pairs x,y); the slide shows its own.";
-        points = decoded as XY[];
-        return null;
-      },
+      ...pointsLink(() => points, (p) => (points = p), POINTS),
     };
   },
 };

@@ -8,7 +8,7 @@ import { pieceColour } from "../figures/palette.js";
 import type { SlideSpec } from "../deck/types.js";
 import { basis, dimension, type Spline } from "../kernel/index.js";
 import { EXAMPLES } from "./08-knot-vector.js";
-import { columns, para, reveal } from "./layout.js";
+import { columns, knotVectorLink, para, reveal } from "./layout.js";
 
 const SMALL = [0, 0, 1, 2, 2];
 
@@ -100,13 +100,7 @@ export const basisFunctionsAny: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => (value.knots.join(",") === DEFAULT.knots.join(",") && value.degree === DEFAULT.degree ? {} : { knots: value.knots.join(","), degree: String(value.degree) }),
-      restore(params) {
-        const knots = params.get("knots");
-        if (knots === null) return null;
-        const problems = editor.set(knots.split(",").map(Number), Number(params.get("degree") ?? "3"));
-        return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
-      },
+      ...knotVectorLink(editor, DEFAULT),
     };
   },
 };

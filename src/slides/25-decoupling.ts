@@ -7,8 +7,8 @@ import type { KnotEditor, KnotVectorValue } from "../figures/knotEditor.js";
 import { pieceColour } from "../figures/palette.js";
 import type { SlideContext, SlideSpec, SlideView } from "../deck/types.js";
 import { deCasteljau, decouple, type Spline } from "../kernel/index.js";
-import { DECOUPLE_DEFAULT, checkPieces, decouplingEditor, knotState, plan, splineFor } from "./decoupling-model.js";
-import { columns, para, reveal } from "./layout.js";
+import { DECOUPLE_DEFAULT, checkPieces, decouplingEditor, plan, splineFor } from "./decoupling-model.js";
+import { columns, knotVectorLink, para, reveal } from "./layout.js";
 
 const QUESTION =
   "Question: what is the connection between piece-wise Bézier and B-spline? For the knot vector $\\beta$, insert each $\\beta_i$ so that the multiplicity becomes $D$. Now read off the control points for each segment!";
@@ -122,13 +122,7 @@ function decouplingSlide(title: string, pages: string, stage: Stage, steps: stri
           reveal(root, k);
           draw(animate ? ctx.duration() : 0);
         },
-        state: () => knotState(value),
-        restore(params) {
-          const knots = params.get("knots");
-          if (knots === null) return null;
-          const problems = editor.set(knots.split(",").map(Number), Number(params.get("degree") ?? "3"));
-          return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
-        },
+        ...knotVectorLink(editor, DECOUPLE_DEFAULT),
       };
     },
   };

@@ -42,7 +42,3 @@ export function checkPieces(spline: Spline): number {
 export function decouplingEditor(onChange: (v: KnotVectorValue) => void) {
   return knotEditor({ initial: DECOUPLE_DEFAULT, examples: EXAMPLES.filter((e) => e.name !== "D (as printed)"), onChange });
 }
-
-export function knotState(v: KnotVectorValue): Record<string, string> {
-  return v.knots.join(",") === DECOUPLE_DEFAULT.knots.join(",") && v.degree === DECOUPLE_DEFAULT.degree ? {} : { knots: v.knots.join(","), degree: String(v.degree) };
-}

@@ -1,4 +1,6 @@
+import type { KnotEditor, KnotVectorValue } from "../figures/knotEditor.js";
 import { prose } from "../figures/math.js";
+import type { SlideView } from "../deck/types.js";
 
 /** Two columns, text and figure; on an upright stage they stack. */
 export function columns(root: HTMLElement, ratio: "text" | "figure" | "even" = "even"): { text: HTMLElement; figure: HTMLElement } {
@@ -69,4 +71,49 @@ export function decodeValues(text: string | null, count: number): number[] | nul
   if (text === null) return undefined;
   const values = text.split(",").map(Number);
   return values.length === count && values.every(Number.isFinite) ? values : null;
+}
+
+/** A slide's knot vector in its link: ?knots=0,0,0,2,4,4,4&degree=3, left out when it is the default. */
+export function knotVectorLink(editor: KnotEditor, defaults: KnotVectorValue): Required<Pick<SlideView, "state" | "restore">> {
+  return {
+    state() {
+      const v = editor.value();
+      return v.knots.join(",") === defaults.knots.join(",") && v.degree === defaults.degree ? {} : { knots: v.knots.join(","), degree: String(v.degree) };
+    },
+    restore(params) {
+      const knots = params.get("knots");
+      if (knots === null) return null;
+      const problems = editor.set(knots.split(",").map(Number), Number(params.get("degree") ?? String(defaults.degree)));
+      return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
+    },
+  };
+}
+
+/** A slide's list of numbers (control values) in its link as ?v=..., left out when it is the default. */
+export function valuesLink(get: () => readonly number[], set: (v: number[]) => void, defaults: readonly number[]): Required<Pick<SlideView, "state" | "restore">> {
+  return {
+    state: () => (encodeValues(get()) === encodeValues(defaults) ? {} : { v: encodeValues(get()) }),
+    restore(params) {
+      const v = decodeValues(params.get("v"), defaults.length);
+      if (v === undefined) return null;
+      if (v === null) return `The control values in this link could not be read (${defaults.length} numbers); the slide shows its own.`;
+      set(v);
+      return null;
+    },
+  };
+}
+
+/** A slide's plane control points in its link as ?p=x,y;x,y..., left out when they are the default. */
+export function pointsLink(get: () => readonly (readonly number[])[], set: (p: [number, number][]) => void, defaults: readonly (readonly number[])[]): Required<Pick<SlideView, "state" | "restore">> {
+  return {
+    state: () => (encodePoints(get()) === encodePoints(defaults) ? {} : { p: encodePoints(get()) }),
+    restore(params) {
+      const p = params.get("p");
+      if (p === null) return null;
+      const decoded = decodePoints(p, 2);
+      if (decoded === null || decoded.length !== defaults.length) return `The points in this link could not be read (${defaults.length} pairs x,y); the slide shows its own.`;
+      set(decoded as [number, number][]);
+      return null;
+    },
+  };
 }

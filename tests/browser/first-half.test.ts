@@ -35,7 +35,7 @@ describe("Option 2", () => {
 
   it("refuses points in a link that it cannot read", async () => {
     const { page } = await open(deckUrl(`index.html#/${n}/3?p=1,2;3`));
-    expect(await page.locator(".toast").innerText()).toMatch(/could not be read \(Option 2 needs 10 pairs x,y\)/);
+    expect(await page.locator(".toast").innerText()).toMatch(/could not be read \(10 pairs x,y\)/);
     expect(await on(page, ".junction-status li").first().getAttribute("data-continuity")).toBe("C1");
     await page.context().close();
   });
