@@ -1,8 +1,9 @@
 import { axes } from "../figures/axes.js";
 import { basisGraph } from "../figures/basisGraph.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { frame } from "../figures/frame.js";
 import { sub } from "../figures/knotAxis.js";
+import { xiMarks } from "../figures/xiMarks.js";
 import type { SlideSpec } from "../deck/types.js";
 import { greville } from "../kernel/index.js";
 import { columns, para, reveal } from "./layout.js";
@@ -51,15 +52,7 @@ export const grevilleAbscissa: SlideSpec = {
       const xi = greville(knots, n);
       f.layer("basis").classed("later", step < 2);
       graph.draw(knots, n);
-      const marks = step >= 1 ? xi.map((x, i) => ({ x, i })) : [];
-      const m = f.layer("marks").selectAll<SVGGElement, (typeof marks)[number]>("g.xi-mark").data(marks).join((e) => {
-        const g = e.append("g").attr("class", "xi-mark");
-        g.append("path").attr("d", "M0,0 l-6,11 l12,0 z");
-        g.append("text").attr("y", 26).attr("text-anchor", "middle");
-        return g;
-      });
-      m.attr("transform", (d) => `translate(${r2(f.x(d.x))},${r2(f.y(0) + 2)})`);
-      m.select("text").text((d) => `ξ${sub(d.i)}=${formatFraction(d.x)}`);
+      xiMarks(f.layer("marks"), f.x, f.y(0) + 2, step >= 1 ? xi : [], 0);
       caption.textContent = `The Greville abscissae of the Bézier knot vector [${knots.join(",")}] are {${xi.map(formatFraction).join(", ")}}: exactly i/n. Each Bernstein polynomial B${sub(0)}…B${sub(n)} peaks at its own ξᵢ.`;
       f.describe(`The ${n + 1} Bernstein polynomials of degree ${n}${step >= 2 ? "" : " (from the next steps)"}, with the points ξᵢ = i/n = ${xi.map(formatFraction).join(", ")}.`);
     }

@@ -1,5 +1,6 @@
 import { controlPolygon, type XY } from "../figures/controlPolygon.js";
 import { curveLayer } from "../figures/curve.js";
+import { rangeInput } from "../figures/rangeInput.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
@@ -20,12 +21,20 @@ export const deCasteljauSlide: SlideSpec = {
     const status = para(text, "");
     status.classList.add("eval-status");
     para(text, "With $n + 1$ control points this takes $n(n+1)/2$ interpolations: here 6. Drag $t$, the points, or step through the levels.").classList.add("caption");
-    const slider = document.createElement("label");
-    slider.className = "t-slider";
-    slider.innerHTML = `t <input type="range" min="0" max="1" step="0.01" value="0.4"> <output></output>`;
-    text.append(slider);
-    const input = slider.querySelector("input")!;
     let t = 0.4;
+    const slider = rangeInput(text, {
+      label: "t",
+      min: 0,
+      max: 1,
+      step: 0.01,
+      value: t,
+      onInput(v) {
+        t = v;
+        draw();
+        ctx.replay();
+      },
+      onChange: () => ctx.stateChanged(),
+    });
     let step = 0;
     let points = POINTS.map((p) => [...p] as XY);
     const f = frame(figure, { width: 620, height: 440, x: [0, 8], y: [0, 4], label: "", layers: ["curve", "levels", "polygon"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
@@ -41,16 +50,9 @@ export const deCasteljauSlide: SlideSpec = {
       },
       onEnd: () => ctx.stateChanged(),
     });
-    input.addEventListener("input", () => {
-      t = Number(input.value);
-      draw();
-      ctx.replay();
-    });
-    input.addEventListener("change", () => ctx.stateChanged());
 
     function draw(): void {
-      input.value = String(t);
-      slider.querySelector("output")!.textContent = formatFraction(t);
+      slider.set(t);
       curve.draw({ degree: 3, knots: bezierKnots(3), points });
       polygon.draw(points);
       const dc = deCasteljau(points, t);

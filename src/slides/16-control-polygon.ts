@@ -1,9 +1,9 @@
 import { controlPolygon, type XY } from "../figures/controlPolygon.js";
 import { curveLayer } from "../figures/curve.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { frame } from "../figures/frame.js";
 import { functionFigure } from "../figures/functionFigure.js";
-import { sub } from "../figures/knotAxis.js";
+import { xiMarks } from "../figures/xiMarks.js";
 import type { SlideSpec } from "../deck/types.js";
 import { greville, type Spline } from "../kernel/index.js";
 import { O, O_VALUES } from "./17-knot-insertion.js";
@@ -63,16 +63,8 @@ export const controlPolygonSlide: SlideSpec = {
       const spline: Spline = { degree: 3, knots: O, points: values.map((v) => [v]) };
       fig.draw(spline);
       fig.frame.svg.classed("hide-polygon", step < 2).classed("hide-graph", step < 3);
-      const marks = step >= 1 ? xi.map((x, i) => ({ x, i })) : [];
       const f = fig.frame;
-      const m = f.layer("marks").selectAll<SVGGElement, (typeof marks)[number]>("g.xi-mark").data(marks).join((e) => {
-        const g = e.append("g").attr("class", "xi-mark");
-        g.append("path").attr("d", "M0,0 l-6,11 l12,0 z");
-        g.append("text").attr("y", 26).attr("text-anchor", "middle");
-        return g;
-      });
-      m.attr("transform", (d) => `translate(${r2(f.x(d.x))},${r2(f.y(0) + 2)})`);
-      m.select("text").text((d) => `ξ${sub(d.i + 1)}=${formatFraction(d.x)}`);
+      xiMarks(f.layer("marks"), f.x, f.y(0) + 2, step >= 1 ? xi : []);
       f.describe(`Gr(O) = {${xi.map(formatFraction).join(", ")}} on the real line${step >= 2 ? `, with the control values ${values.map((v) => v.toFixed(2)).join(", ")} over them` : ""}${step >= 3 ? ", and the curve they control" : ""}.`);
       if (plane !== null) {
         planeCurve.draw({ degree: 3, knots: O, points: plane });

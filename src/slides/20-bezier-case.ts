@@ -1,5 +1,6 @@
 import { controlPolygon, type XY } from "../figures/controlPolygon.js";
 import { curveLayer } from "../figures/curve.js";
+import { rangeInput } from "../figures/rangeInput.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { frame, r2, type Frame } from "../figures/frame.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
@@ -47,24 +48,25 @@ export const bezierCase: SlideSpec = {
         onEnd: () => ctx.stateChanged(),
       }),
     );
-    const slider = document.createElement("label");
-    slider.className = "t-slider";
-    slider.innerHTML = `t <input type="range" min="0" max="1" step="0.01" value="${t}"> <output></output>`;
-    intro.append(slider);
-    const input = slider.querySelector("input")!;
-    input.addEventListener("input", () => {
-      t = Number(input.value);
-      draw(0);
-      ctx.replay();
+    const slider = rangeInput(intro, {
+      label: "t",
+      min: 0,
+      max: 1,
+      step: 0.01,
+      value: t,
+      onInput(v) {
+        t = v;
+        draw(0);
+        ctx.replay();
+      },
+      onChange: () => ctx.stateChanged(),
     });
-    input.addEventListener("change", () => ctx.stateChanged());
 
     function draw(ms: number): void {
       const s = spline();
       curves.forEach((c) => c.draw(s));
       polygons.forEach((p) => p.draw(points));
-      input.value = String(t);
-      slider.querySelector("output")!.textContent = formatFraction(t);
+      slider.set(t);
       const run = evaluateByInsertion(s, t);
       const dc = deCasteljau(points, t);
       const k = Math.min(step, run.steps.length);

@@ -1,5 +1,6 @@
 import { controlPolygon, type XY } from "../figures/controlPolygon.js";
 import { curveLayer } from "../figures/curve.js";
+import { rangeInput } from "../figures/rangeInput.js";
 import { formatFraction } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
@@ -41,12 +42,19 @@ export const properties: SlideSpec = {
     para(list, "Locality: if $\\beta_i \\le t < \\beta_{i+1}$, only $\\xi_{i-D+1}, \\ldots, \\xi_{i+1}$ play a role, so $f(t)$ is determined by $p_{i-D+1}, \\ldots, p_{i+1}$ alone. Drag a control point: the part of the curve that moves is highlighted, and it is exactly that point's support.", 2, "li");
     const status = para(text, "");
     status.classList.add("caption");
-    const slider = document.createElement("label");
-    slider.className = "t-slider";
-    slider.innerHTML = `t <input type="range" min="0" max="4" step="0.01" value="2.6"> <output></output>`;
-    figure.append(slider);
-    const input = slider.querySelector("input")!;
     let t = 2.6;
+    const slider = rangeInput(figure, {
+      label: "t",
+      min: 0,
+      max: 4,
+      step: 0.01,
+      value: t,
+      onInput(v) {
+        t = v;
+        draw();
+      },
+      onChange: () => ctx.stateChanged(),
+    });
     let step = 0;
     let points = POINTS.map((p) => [...p] as XY);
     let moved: { index: number; before: XY[] } | null = null;
@@ -65,15 +73,9 @@ export const properties: SlideSpec = {
       },
       onEnd: () => ctx.stateChanged(),
     });
-    input.addEventListener("input", () => {
-      t = Number(input.value);
-      draw();
-    });
-    input.addEventListener("change", () => ctx.stateChanged());
 
     function draw(): void {
-      input.value = String(t);
-      slider.querySelector("output")!.textContent = formatFraction(t);
+      slider.set(t);
       const s = spline();
       curve.draw(s);
       polygon.draw(points);
