@@ -45,6 +45,9 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
   let current = { slide: options.only ?? 1, step: 0 };
   let visited: number[] = [];
   let jumping = false;
+  /** While a link is being applied, a slide's own state changes must not rewrite the address. */
+  let restoring = false;
+  let handledHash: string | null = null;
   const listeners: ((p: DeckPosition) => void)[] = [];
 
   host.classList.add("deck");
@@ -149,7 +152,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
     return {
       duration: () => (reduced.matches || jumping ? 0 : 600),
       stateChanged: () => {
-        if (index + 1 === current.slide) writeHash(false);
+        if (index + 1 === current.slide && !restoring) writeHash(false);
       },
       announce,
       replay: () => {
@@ -221,6 +224,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
   function writeHash(push: boolean): void {
     const view = built[current.slide - 1]?.view;
     const hash = formatHash(current.slide, current.step, view?.state?.() ?? {});
+    handledHash = hash;
     if (location.hash === hash) return;
     const url = `${location.pathname}${location.search}${hash}`;
     if (push) history.pushState(null, "", url);
@@ -386,6 +390,9 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
   fit();
 
   function fromHash(initial: boolean): void {
+    // popstate and hashchange often come together for one navigation: read each address once.
+    if (!initial && location.hash === handledHash) return;
+    handledHash = location.hash;
     const parsed = parseHash(location.hash, stepCounts);
     if (!parsed.ok) {
       message(`${parsed.message} Showing slide ${current.slide} instead.`);
@@ -401,13 +408,20 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
       return;
     }
     if (slide !== current.slide && !initial) visited.push(current.slide);
+    // The link is the state: what it leaves out is the slide's default.
     const view = build(slide - 1).view;
-    if (view?.restore !== undefined && [...params.keys()].length > 0) {
-      const problem = view.restore(params);
-      if (problem !== null) message(problem);
+    if (view?.restore !== undefined) {
+      restoring = true;
+      try {
+        const problem = view.restore(params);
+        if (problem !== null) message(problem);
+      } finally {
+        restoring = false;
+      }
     }
     goTo(slide, step, true);
-    if (initial) writeHash(false);
+    writeHash(false);
+    handledHash = location.hash;
   }
   window.addEventListener("popstate", () => fromHash(false));
   window.addEventListener("hashchange", () => fromHash(false));
@@ -428,6 +442,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
 
 function isTyping(target: EventTarget | null): boolean {
   if (!(target instanceof Element)) return false;
-  if (target instanceof HTMLInputElement) return !["button", "checkbox", "radio", "range", "submit"].includes(target.type);
+  // Sliders and radio buttons use the arrow keys themselves; buttons and checkboxes do not.
+  if (target instanceof HTMLInputElement) return !["button", "checkbox", "submit"].includes(target.type);
   return target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement || (target as HTMLElement).isContentEditable;
 }

@@ -28,6 +28,7 @@ export function connectEmbed(deck: Deck): void {
     const data = e.data as { type?: unknown; method?: unknown; args?: unknown; id?: unknown } | null;
     if (data === null || typeof data !== "object" || data.type !== MESSAGE_TYPE || data.method === undefined) return;
     const id = data.id;
+    if (e.source === null) return;
     const reply = (body: object) => post({ id, ...body }, e.source, e.origin === "null" ? "*" : e.origin);
     if (typeof data.method !== "string" || !(METHODS as readonly string[]).includes(data.method)) {
       reply({ error: `Unknown method ${JSON.stringify(data.method)}; the deck accepts ${METHODS.join(", ")}.` });
@@ -41,14 +42,20 @@ export function connectEmbed(deck: Deck): void {
     }
     const [a, b] = args as number[];
     switch (data.method as Method) {
-      case "goTo":
-        if (a === undefined) return reply({ error: "goTo needs a slide number." });
+      case "goTo": {
+        const { slideCount } = deck.position();
+        if (a === undefined || a < 1 || a > slideCount) return reply({ error: `goTo needs a slide number from 1 to ${slideCount}.` });
         deck.goTo(a, b ?? 0);
+        const p = deck.position();
+        if (p.slide !== a) return reply({ error: `This page shows slide ${p.slide} only.`, result: p });
         break;
-      case "step":
-        if (a === undefined) return reply({ error: "step needs a step number." });
+      }
+      case "step": {
+        const { stepCount } = deck.position();
+        if (a === undefined || a < 0 || a > stepCount) return reply({ error: `step needs a step number from 0 to ${stepCount}.` });
         deck.step(a);
         break;
+      }
       case "next":
         deck.next();
         break;

@@ -30,13 +30,7 @@ export function parseHash(hash: string, stepCounts: readonly number[]): ParsedLo
     const has = steps === 0 ? "has no steps" : `has steps 0 to ${steps}`;
     return { ok: false, message: `Slide ${slide} ${has}; there is no step ${step}.` };
   }
-  let params: URLSearchParams;
-  try {
-    params = new URLSearchParams(query);
-  } catch {
-    return { ok: false, message: "The part of the link after ? could not be read." };
-  }
-  return { ok: true, location: { slide, step, params } };
+  return { ok: true, location: { slide, step, params: new URLSearchParams(query) } };
 }
 
 /** The hash of a location; the step is left out at 0 and the parameters when there are none. */

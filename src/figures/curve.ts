@@ -1,5 +1,5 @@
 import type { ScaleLinear } from "d3-scale";
-import { evaluateMany, type Spline } from "../kernel/index.js";
+import { distinctKnots, evaluateMany, support, type Spline } from "../kernel/index.js";
 import { r2, type G } from "./frame.js";
 
 /**
@@ -33,7 +33,7 @@ export function curveLayer(g: G, o: CurveOptions): CurveLayer {
   let chunks: { from: number; to: number; ts: Float64Array; out: Float64Array }[] = [];
 
   function layout(spline: Spline): void {
-    const distinct = [...new Set(spline.knots)];
+    const distinct = distinctKnots(spline.knots, spline.degree);
     chunks = [];
     for (let s = 0; s + 1 < distinct.length; s += chunkSpans) {
       const from = distinct[s]!;
@@ -85,11 +85,8 @@ export function curveLayer(g: G, o: CurveOptions): CurveLayer {
       render(spline, () => true);
     },
     update(spline, index) {
-      const D = spline.degree;
-      // Control point i acts on [U[i], U[i+D+1]] of the padded knot vector.
-      const U = [spline.knots[0]!, ...spline.knots, spline.knots[spline.knots.length - 1]!];
-      const lo = U[index]!;
-      const hi = U[Math.min(index + D + 1, U.length - 1)]!;
+      // Control point i acts on its basis function's support only.
+      const [lo, hi] = support(spline.knots, spline.degree, index);
       render(spline, (c) => c.to >= lo && c.from <= hi);
     },
     paths() {

@@ -58,6 +58,7 @@ export function knotEditor(o: KnotEditorOptions): KnotEditor {
     let problems: string[];
     if (!parsed.ok) problems = [parsed.message];
     else if (degree.value.trim() === "") problems = ["Type a degree D, a whole number such as 3."];
+    else if (d > 6) problems = [`This editor takes degrees 1 to 6; ${degree.value} is more than the figures can show.`];
     else problems = checkKnots(parsed.knots, d).map((p) => p.message);
     const bad = problems.length > 0;
     text.setAttribute("aria-invalid", String(bad));

@@ -43,18 +43,21 @@ export function parameterMarker(
     const up = () => {
       node.removeEventListener("pointermove", move);
       node.removeEventListener("pointerup", up);
+      node.removeEventListener("pointercancel", up);
       o.onEnd?.();
     };
     node.addEventListener("pointermove", move);
     node.addEventListener("pointerup", up);
+    node.addEventListener("pointercancel", up);
   });
   node.addEventListener("keydown", (e) => {
-    if (e.key !== "ArrowLeft" && e.key !== "ArrowRight") return;
+    const [lo, hi] = o.x.domain() as [number, number];
+    const small = (e.shiftKey ? 0.1 : 0.01) * (hi - lo);
+    const to = ({ ArrowLeft: current - small, ArrowDown: current - small, ArrowRight: current + small, ArrowUp: current + small, Home: lo, End: hi } as Record<string, number>)[e.key];
+    if (to === undefined) return;
     e.preventDefault();
     e.stopPropagation();
-    const [lo, hi] = o.x.domain() as [number, number];
-    const step = ((e.shiftKey ? 0.1 : 0.01) * (hi - lo)) * (e.key === "ArrowLeft" ? -1 : 1);
-    o.onMove(clamp(current + step));
+    o.onMove(clamp(to));
     o.onEnd?.();
   });
   return {
@@ -62,7 +65,13 @@ export function parameterMarker(
       current = t;
       const x = r2(o.x(t));
       line.attr("x1", x).attr("x2", x).attr("y1", o.top).attr("y2", o.baseline);
-      handle.attr("transform", `translate(${x},${o.baseline})`).attr("aria-valuenow", t).attr("aria-valuetext", `${name} = ${formatFraction(t)}`);
+      const [lo, hi] = o.x.domain() as [number, number];
+      handle
+        .attr("transform", `translate(${x},${o.baseline})`)
+        .attr("aria-valuemin", lo)
+        .attr("aria-valuemax", hi)
+        .attr("aria-valuenow", t)
+        .attr("aria-valuetext", `${name} = ${formatFraction(t)}`);
       label.text(`${name} = ${formatFraction(t)}`);
     },
   };

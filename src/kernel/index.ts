@@ -8,6 +8,7 @@ export { checkKnots, knotRuns, multiplicity, type KnotProblem, type KnotProblemC
 export { breakpoints, distinctKnots, type Breakpoint } from "./breakpoints.js";
 export { dimension, countDimension, monomialDerivativeRow, type DimensionCount, type Piece, type Junction, type Relation } from "./dimension.js";
 export { greville } from "./greville.js";
+export { support } from "./support.js";
 export { insertKnot, type Insertion, type InsertionWeight } from "./insert.js";
 export { evaluate } from "./evaluate.js";
 export { evaluateMany } from "./evaluateMany.js";

@@ -17,6 +17,12 @@ const SAMPLES = 200;
 /** The parameter at which de Casteljau's construction is drawn. */
 const S = 0.5;
 
+/** Interpolations per point for 2 to MAX_POINTS control points, counted by the kernel's de Casteljau. */
+const COUNTS = Array.from({ length: MAX_POINTS - 1 }, (_, i) => {
+  const k = i + 2;
+  return { points: k, cost: deCasteljau(Array.from({ length: k }, (): XY => [0, 0]), 0).interpolations };
+});
+
 /** The Bezier curve of points, as the kernel's degree n spline on the knot vector [0..0, 1..1]. */
 export function bezierSpline(points: readonly XY[]): Spline {
   const D = points.length - 1;
@@ -168,10 +174,7 @@ export const anIssue: SlideSpec = {
 
     /** Interpolations per point against the number of control points, each bar from the kernel. */
     function drawChart(visible: boolean, n: number, ms: number): void {
-      const counts = Array.from({ length: MAX_POINTS - 1 }, (_, i) => {
-        const k = i + 2;
-        return { points: k, cost: deCasteljau(Array.from({ length: k }, (): XY => [0, 0]), 0).interpolations };
-      });
+      const counts = COUNTS;
       const cx = chartFrame.x;
       const cy = scaleLinear().domain([0, counts[counts.length - 1]!.cost]).range([chartFrame.y(0), chartFrame.y(1)]);
       const bars = chart.selectAll<SVGRectElement, (typeof counts)[number]>("rect.bar").data(counts).join("rect").attr("class", "bar");
@@ -222,24 +225,22 @@ export const anIssue: SlideSpec = {
 
     return {
       show(k, animate) {
-        if (k !== step) {
-          touched = false;
-          dragBase = null;
-        }
+        if (k !== step) dragBase = null;
         step = k;
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      state: () => (encodePoints(points) === encodePoints(DEFAULT) ? {} : { p: encodePoints(points) }),
+      state: () => ({ ...(encodePoints(points) === encodePoints(DEFAULT) ? {} : { p: encodePoints(points) }), ...(touched ? { moved: "1" } : {}) }),
       restore(params) {
+        // moved=1: the reader has moved a point, so the last step no longer shows the demonstration's move.
         const p = params.get("p");
-        if (p === null) return null;
-        const decoded = decodePoints(p, 2);
-        if (decoded === null || decoded.length < 2 || decoded.length > MAX_POINTS) {
-          return `The control points in this link could not be read (they should be 2 to ${MAX_POINTS} pairs x,y); "An Issue" shows the lecture's own.`;
+        const decoded = p === null ? DEFAULT.map((q) => [...q]) : decodePoints(p, 2);
+        if (decoded === null || decoded.length < 3 || decoded.length > MAX_POINTS) {
+          return `The control points in this link could not be read (they should be 3 to ${MAX_POINTS} pairs x,y); "An Issue" keeps what it shows.`;
         }
         points = decoded as XY[];
-        touched = false;
+        touched = params.get("moved") === "1";
+        dragBase = null;
         return null;
       },
     };

@@ -48,7 +48,6 @@ export const option2: SlideSpec = {
     const status = document.createElement("ul");
     status.className = "junction-status";
     status.dataset.from = "3";
-    status.setAttribute("aria-live", "polite");
     text.append(status);
 
     let points = DEFAULT.map((p) => [...p] as XY);

@@ -36,7 +36,6 @@ export const piecewisePicture: SlideSpec = {
     para(text, "Drag the control values of $f$: the values and slopes still meet at $\\alpha_2$, the second derivative does not.", 4);
 
     let values = [...PIECEWISE_VALUES];
-    let step = 0;
     const spline = (): Spline => ({ degree: 3, knots: PIECEWISE_KNOTS, points: values.map((v) => [v]) });
     const margin = { top: 12, right: 16, bottom: 22, left: 40 };
     const panels = [
@@ -51,8 +50,15 @@ export const piecewisePicture: SlideSpec = {
 
     function draw(): void {
       const s = spline();
+      // The derivative panels are scaled to what they show.
+      for (const order of [1, 2]) {
+        const values = pieceSamples(s, order, 24).flatMap((p) => p.values);
+        const lo = Math.min(0, ...values);
+        const hi = Math.max(0, ...values);
+        const pad = 0.1 * Math.max(1e-9, hi - lo);
+        panels[order]!.frame.y.domain([lo - pad, hi + pad]).nice();
+      }
       panels.forEach((p) => p.draw(s));
-      // Scale the derivative panels to what they show.
       const at = breakpoints(s.knots, s.degree)[0]!;
       const limits = limitsAt(s, 1);
       table.innerHTML = `<thead><tr><th scope="col">α₂ = ${at.value}</th><th scope="col">left, p₁</th><th scope="col">right, p₂</th><th scope="col"></th></tr></thead><tbody>${limits
@@ -66,12 +72,10 @@ export const piecewisePicture: SlideSpec = {
       panels[0]!.frame.describe(`The graph of f, a piece-wise cubic on [0, 3] with breakpoints 1 and 2; ${values.length} control values can be dragged.`);
       panels[1]!.frame.describe(`The graph of f′: at α₂ = 1 it ${Math.abs(limits[1]!.left - limits[1]!.right) < 1e-9 ? "has no jump" : "jumps"}.`);
       panels[2]!.frame.describe(`The graph of f″: at α₂ = 1 it jumps from ${limits[2]!.left.toFixed(2)} to ${limits[2]!.right.toFixed(2)}.`);
-      void step;
     }
 
     return {
       show(k) {
-        step = k;
         reveal(root, k);
         draw();
       },

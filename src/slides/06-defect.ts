@@ -6,7 +6,7 @@ import { pieceColour } from "../figures/palette.js";
 import { pieceSamples } from "../figures/piecewiseGraph.js";
 import type { SlideSpec } from "../deck/types.js";
 import { evaluateMany, greville, insertKnot, polynomialPieces, type Spline } from "../kernel/index.js";
-import { columns, para, reveal, toolbar } from "./layout.js";
+import { columns, linkNumber, para, reveal, toolbar } from "./layout.js";
 
 const D = 3;
 /** p_1 (and, at defect 0, p_2 too): the cubic on [0, 2] with these Bezier control values. */
@@ -40,9 +40,9 @@ export const defect: SlideSpec = {
     const controls = document.createElement("div");
     controls.className = "defect-controls";
     controls.dataset.from = "3";
-    controls.innerHTML = `<span id="defect-label">defect d at α₂ =</span> ${[0, 1, 2, 3].map((d) => `<label><input type="radio" name="defect-${group}" value="${d}"> ${d}</label>`).join(" ")}`;
+    controls.innerHTML = `<span id="defect-label-${group}">defect d at α₂ =</span> ${[0, 1, 2, 3].map((d) => `<label><input type="radio" name="defect-${group}" value="${d}"> ${d}</label>`).join(" ")}`;
     controls.setAttribute("role", "radiogroup");
-    controls.setAttribute("aria-labelledby", "defect-label");
+    controls.setAttribute("aria-labelledby", `defect-label-${group}`);
     text.append(controls);
     const table = document.createElement("table");
     table.className = "limits";
@@ -73,7 +73,7 @@ export const defect: SlideSpec = {
       clamp: { x: [0, 2], y: [-1.5, 3.5] },
       label: (i, p) => (i > D ? `free coefficient of p₂ (control value ${i + 1}): ${p[1].toFixed(2)}` : `control value ${i + 1} (fixed here: it belongs to p₁): ${p[1].toFixed(2)}`),
       onMove(i, to) {
-        if (i <= D || step < 3) return;
+        if (i <= D || step < 4) return;
         const d = shownDefect();
         const base = defectSpline(d, new Array<number>(d).fill(0));
         offsets = offsets.map((o, j) => (j === i - D - 1 ? to[1] - base.points[i]![0]! : o));
@@ -101,7 +101,7 @@ export const defect: SlideSpec = {
       f.layer("graph").selectAll<SVGPathElement, (typeof solid)[number]>("path.piece").data(solid).join("path").attr("class", "piece").attr("stroke", (l) => pieceColour(l.i)).attr("d", (l) => l.d);
       const xi = greville(spline.knots, D);
       polygon.draw(spline.points.map((p, i): XY => [xi[i]!, p[0]!]));
-      f.layer("polygon").selectAll<SVGCircleElement, XY>("circle.handle").classed("free", (_p, i) => i > D && step >= 3).classed("fixed", (_p, i) => i <= D || step < 3);
+      f.layer("polygon").selectAll<SVGCircleElement, XY>("circle.handle").classed("free", (_p, i) => i > D && step >= 4).classed("fixed", (_p, i) => i <= D || step < 4);
       // Derivatives 0..D at alpha_2 from both sides, from the kernel.
       const rows = [0, 1, 2, 3].map((order) => {
         if (d === 0) {
@@ -117,7 +117,7 @@ export const defect: SlideSpec = {
       f.describe(
         d === 0
           ? "Defect 0 at α₂ = 1: p₁ and p₂ are one cubic on [0, 2]."
-          : `Two cubics meeting at α₂ = 1 with defect ${d}: their derivatives 0 to ${D - d} agree there, so ${d} coefficient${d === 1 ? "" : "s"} of p₂ ${d === 1 ? "is" : "are"} free${step >= 3 ? " (the highlighted control values, which can be dragged)" : ""}. Each is drawn dashed beyond its own interval.`,
+          : `Two cubics meeting at α₂ = 1 with defect ${d}: their derivatives 0 to ${D - d} agree there, so ${d} coefficient${d === 1 ? "" : "s"} of p₂ ${d === 1 ? "is" : "are"} free${step >= 4 ? " (the highlighted control values, which can be dragged)" : ""}. Each is drawn dashed beyond its own interval.`,
       );
     }
 
@@ -136,15 +136,11 @@ export const defect: SlideSpec = {
       restore(params) {
         const d = params.get("d");
         const free = params.get("free");
-        if (d !== null) {
-          if (!/^[0-3]$/.test(d)) return `The defect in this link ("${d}") must be 0, 1, 2 or 3; the slide shows d = 1.`;
-          chosen = Number(d);
-        }
-        if (free !== null) {
-          const values = free.split(",").map(Number);
-          if (values.length !== 3 || !values.every(Number.isFinite)) return "The free coefficients in this link could not be read; the slide shows its own.";
-          offsets = values;
-        }
+        if (d !== null && !/^[0-3]$/.test(d)) return `The defect in this link ("${d}") must be 0, 1, 2 or 3; the slide keeps d = ${chosen}.`;
+        const values = free === null ? [...OFFSETS] : free.split(",").map(linkNumber);
+        if (values.length !== 3 || values.some((v) => v === null)) return "The free coefficients in this link could not be read (three numbers); the slide keeps its own.";
+        chosen = d === null ? 1 : Number(d);
+        offsets = values as number[];
         return null;
       },
     };

@@ -1,10 +1,11 @@
 import { functionFigure } from "../figures/functionFigure.js";
 import { formatFraction } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
+import { insertField } from "../figures/insertField.js";
 import { knotAxis } from "../figures/knotAxis.js";
 import type { SlideSpec } from "../deck/types.js";
 import { SplineError, dimension, evaluateMany, insertKnot, type Spline } from "../kernel/index.js";
-import { columns, para, reveal, toolbar } from "./layout.js";
+import { columns, linkNumber, para, reveal, toolbar } from "./layout.js";
 
 const O = [0, 0, 0, 2, 4, 4, 4];
 const VALUES = [0.5, 2.6, 0.8, 2.9, 1.3];
@@ -50,7 +51,8 @@ export const largerExample: SlideSpec = {
     const axisFrame = frame(figure, { width: 620, height: 70, x: [0, 4], y: [0, 1], label: "The knot axis: click it to insert a knot", layers: ["axis"], margin: { top: 8, right: 16, bottom: 8, left: 40 } });
     const axis = knotAxis(axisFrame.layer("axis"), { x: axisFrame.x, baseline: 44, onPick: (t) => insert(Math.round(t * 20) / 20) });
     axisFrame.svg.classed("pickable", true);
-    toolbar(figure, [["Reset", () => ((mine = []), draw(), ctx.stateChanged()), "Back to O"]]);
+    const tools = toolbar(figure, [["Reset", () => ((mine = []), draw(), ctx.stateChanged()), "Back to O"]]);
+    insertField(tools, (t) => insert(t));
 
     function insert(t: number): void {
       const last = chain()[chain().length - 1]!;
@@ -71,7 +73,7 @@ export const largerExample: SlideSpec = {
       const current = splines[splines.length - 1]!;
       fig.draw(current);
       axisFrame.x.domain([0, 4]);
-      axis.draw(current.knots, 3);
+      axis.draw(current.knots, current.degree);
       const ts = Array.from({ length: 161 }, (_, i) => (4 * i) / 160);
       const before = evaluateMany(base, ts);
       const after = evaluateMany(current, ts);
@@ -82,7 +84,7 @@ export const largerExample: SlideSpec = {
         const t = i === 0 ? "" : formatFraction(inserted()[i - 1]!);
         const skipped = i > 0 && s === splines[i - 1];
         const name = i === 0 ? "O" : i === 1 && step >= 1 ? "A" : i === 2 && step >= 2 ? "B" : "";
-        return `<tr class="${i === splines.length - 1 && i > 0 ? "new" : ""}"><td>${name}</td><td>${t === "" ? "" : skipped ? `${t}: already 3 times, left out` : `+ ${t}`}</td><td class="knots">[${s.knots.map(formatFraction).join(",")}]</td><td>${s.knots.length}</td><td>${dimension(s.knots, 3)}</td></tr>`;
+        return `<tr class="${i === splines.length - 1 && i > 0 ? "new" : ""}"><td>${name}</td><td>${t === "" ? "" : skipped ? `${t}: already 3 times, left out` : `+ ${t}`}</td><td class="knots">[${s.knots.map(formatFraction).join(",")}]</td><td>${s.knots.length}</td><td>${dimension(s.knots, s.degree)}</td></tr>`;
       });
       table.innerHTML = `<thead><tr><th scope="col"></th><th scope="col">inserted</th><th scope="col">knot vector</th><th scope="col">length</th><th scope="col">dim V</th></tr></thead><tbody>${rows.join("")}</tbody>`;
       fig.frame.describe(
@@ -99,18 +101,10 @@ export const largerExample: SlideSpec = {
       state: () => (mine.length === 0 ? {} : { ins: mine.join(",") }),
       restore(params) {
         const ins = params.get("ins");
-        if (ins === null) return null;
-        const ts = ins.split(",").map(Number);
-        if (!ts.every(Number.isFinite)) return "The inserted knots in this link could not be read; the slide shows the lecture's.";
-        mine = [];
-        for (const t of ts) {
-          try {
-            insertKnot(chain()[chain().length - 1]!, t);
-            mine.push(t);
-          } catch (e) {
-            return `A knot in this link could not be inserted: ${e instanceof SplineError ? e.message : String(e)}`;
-          }
-        }
+        const ts = ins === null ? [] : ins.split(",").map(linkNumber);
+        if (ts.some((t) => t === null || t <= 0 || t >= 4)) return "The inserted knots in this link could not be read (numbers strictly between 0 and 4); the slide keeps its own.";
+        // Knots that cannot be inserted (already 3 times) are shown as left out, in the table.
+        mine = ts as number[];
         return null;
       },
     };

@@ -6,7 +6,7 @@ import { sub } from "../figures/knotAxis.js";
 import { xiMarks } from "../figures/xiMarks.js";
 import type { SlideSpec } from "../deck/types.js";
 import { greville } from "../kernel/index.js";
-import { columns, para, reveal } from "./layout.js";
+import { columns, numberLink, para, reveal } from "./layout.js";
 
 /** The Bezier knot vector of degree n in the lecture's convention: [0 (n times), 1 (n times)]. */
 export const bezierKnots = (n: number): number[] => [...Array<number>(n).fill(0), ...Array<number>(n).fill(1)];
@@ -63,14 +63,7 @@ export const grevilleAbscissa: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => (n === 3 ? {} : { n: String(n) }),
-      restore(params) {
-        const v = params.get("n");
-        if (v === null) return null;
-        if (!/^[1-6]$/.test(v)) return `The degree in this link ("${v}") must be 1 to 6; the slide shows n = 3.`;
-        n = Number(v);
-        return null;
-      },
+      ...numberLink("n", () => n, (v) => (n = v), { initial: 3, min: 1, max: 6, whole: true, what: "degree n" }),
     };
   },
 };

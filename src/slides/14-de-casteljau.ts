@@ -6,7 +6,7 @@ import { frame, r2 } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
 import { deCasteljau } from "../kernel/index.js";
 import { bezierKnots } from "./12-greville-abscissa.js";
-import { columns, para, reveal } from "./layout.js";
+import { columns, links, numberLink, para, pointsLink, reveal } from "./layout.js";
 
 const POINTS: XY[] = [[0.5, 0.5], [1.5, 3.5], [5.5, 3.6], [7.5, 0.7]];
 
@@ -20,7 +20,7 @@ export const deCasteljauSlide: SlideSpec = {
     para(text, "To evaluate the Bézier curve at $t$: interpolate between each two neighbours of the polygon in the ratio $t : 1-t$, then between the new points, and so on, until one point is left. That point is $f(t)$.");
     const status = para(text, "");
     status.classList.add("eval-status");
-    para(text, "With $n + 1$ control points this takes $n(n+1)/2$ interpolations: here 6. Drag $t$, the points, or step through the levels.").classList.add("caption");
+    para(text, `With $n + 1$ control points this takes $n(n+1)/2$ interpolations: here ${deCasteljau(POINTS, 0).interpolations}. Drag $t$, the points, or step through the levels.`).classList.add("caption");
     let t = 0.4;
     const slider = rangeInput(text, {
       label: "t",
@@ -68,10 +68,10 @@ export const deCasteljauSlide: SlideSpec = {
       const made = dc.levels.slice(1, step + 1).reduce((s, l) => s + l.length, 0);
       status.textContent =
         step === 0
-          ? `t = ${formatFraction(t)}: four control points, three levels to go.`
-          : step < 3
+          ? `t = ${formatFraction(t)}: ${points.length} control points, ${dc.levels.length - 1} levels to go.`
+          : step < dc.levels.length - 1
             ? `Level ${step}: ${dc.levels[step]!.length} points, ${made} interpolations so far.`
-            : `Level 3: one point, f(${formatFraction(t)}) = (${fixed(dc.value[0]!)}, ${fixed(dc.value[1]!)}), after ${dc.interpolations} interpolations.`;
+            : `Level ${step}: one point, f(${formatFraction(t)}) = (${fixed(dc.value[0]!)}, ${fixed(dc.value[1]!)}), after ${dc.interpolations} interpolations.`;
       f.describe(`de Casteljau's construction on a cubic at t = ${formatFraction(t)}: ${status.textContent}`);
     }
 
@@ -81,15 +81,10 @@ export const deCasteljauSlide: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => (t === 0.4 ? {} : { t: String(t) }),
-      restore(params) {
-        const v = params.get("t");
-        if (v === null) return null;
-        const x = Number(v);
-        if (!Number.isFinite(x) || x < 0 || x > 1) return `The parameter in this link ("${v}") must be a number from 0 to 1; the slide shows t = 0.4.`;
-        t = x;
-        return null;
-      },
+      ...links(
+        numberLink("t", () => t, (v) => (t = v), { initial: 0.4, min: 0, max: 1, what: "t" }),
+        pointsLink(() => points, (p) => (points = p), POINTS),
+      ),
     };
   },
 };

@@ -7,7 +7,7 @@ import { xiMarks } from "../figures/xiMarks.js";
 import type { SlideSpec } from "../deck/types.js";
 import { greville, type Spline } from "../kernel/index.js";
 import { O, O_VALUES } from "./17-knot-insertion.js";
-import { columns, decodeValues, encodeValues, para, reveal, toolbar } from "./layout.js";
+import { columns, decodePoints, decodeValues, encodeValues, para, reveal, toolbar } from "./layout.js";
 
 export const controlPolygonSlide: SlideSpec = {
   title: "The Control Polygon",
@@ -66,6 +66,7 @@ export const controlPolygonSlide: SlideSpec = {
       const f = fig.frame;
       xiMarks(f.layer("marks"), f.x, f.y(0) + 2, step >= 1 ? xi : []);
       f.describe(`Gr(O) = {${xi.map(formatFraction).join(", ")}} on the real line${step >= 2 ? `, with the control values ${values.map((v) => v.toFixed(2)).join(", ")} over them` : ""}${step >= 3 ? ", and the curve they control" : ""}.`);
+      pf.svg.classed("hide-polygon", step < 2).classed("hide-curve", step < 3);
       if (plane !== null) {
         planeCurve.draw({ degree: 3, knots: O, points: plane });
         planePolygon.draw(plane);
@@ -87,14 +88,12 @@ export const controlPolygonSlide: SlideSpec = {
       },
       restore(params) {
         const v = decodeValues(params.get("v"), O_VALUES.length);
-        if (v === null) return `The control values in this link could not be read (${O_VALUES.length} numbers); the slide shows its own.`;
-        if (v !== undefined) values = v;
+        if (v === null) return `The control values in this link could not be read (${O_VALUES.length} numbers); the slide keeps its own.`;
         const p = params.get("plane");
-        if (p !== null) {
-          const pts = p.split(";").map((q) => q.split(",").map(Number));
-          if (pts.length !== 5 || pts.some((q) => q.length !== 2 || !q.every(Number.isFinite))) return "The plane points in this link could not be read; the slide shows the function.";
-          plane = pts as XY[];
-        }
+        const pts = p === null ? null : decodePoints(p, 2);
+        if (p !== null && (pts === null || pts.length !== 5)) return "The plane points in this link could not be read (5 pairs x,y); the slide keeps what it shows.";
+        values = v ?? [...O_VALUES];
+        plane = pts as XY[] | null;
         return null;
       },
     };

@@ -1,13 +1,14 @@
 import { fixed, formatFraction, fractionTex } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
 import { functionFigure } from "../figures/functionFigure.js";
+import { insertField } from "../figures/insertField.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { knotAxis, sub } from "../figures/knotAxis.js";
 import { tex } from "../figures/math.js";
 import type { SlideSpec } from "../deck/types.js";
 import { SplineError, evaluateMany, insertKnot, type Insertion, type Spline } from "../kernel/index.js";
 import { overGreville } from "./19-evaluation.js";
-import { columns, para, reveal, toolbar } from "./layout.js";
+import { columns, linkNumber, para, reveal, toolbar } from "./layout.js";
 
 export const O = [0, 0, 0, 2, 4, 4, 4];
 export const O_VALUES = [0.5, 2.6, 0.8, 2.9, 1.3];
@@ -56,7 +57,8 @@ export const knotInsertion: SlideSpec = {
     const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
     const axisFrame = frame(figure, { width: 640, height: 110, x: [0, 4], y: [0, 1], label: "The knot axis: click it to insert a knot elsewhere", layers: ["axis", "gr"], margin: { top: 8, right: 16, bottom: 8, left: 40 } });
     const axis = knotAxis(axisFrame.layer("axis"), { x: axisFrame.x, baseline: 40, onPick: (v) => pick(Math.round(v * 20) / 20) });
-    toolbar(figure, [["Insert 2 again (the lecture's)", () => pick(2)]]);
+    const tools = toolbar(figure, [["Insert 2 again (the lecture's)", () => pick(2)]]);
+    insertField(tools, (v) => pick(v));
     figure.append(etas);
 
     function pick(v: number): void {
@@ -103,14 +105,17 @@ export const knotInsertion: SlideSpec = {
       state: () => (t === 2 ? {} : { t: String(t) }),
       restore(params) {
         const v = params.get("t");
-        if (v === null) return null;
-        const x = Number(v);
-        try {
-          insertKnot(base, x);
-        } catch (e) {
-          return `The knot in this link cannot be inserted into O: ${e instanceof SplineError ? e.message : `"${v}" is not a number`}`;
+        if (v === null) {
+          t = 2;
+          return null;
         }
-        t = x;
+        const x = linkNumber(v);
+        try {
+          insertKnot(base, x ?? Number.NaN);
+        } catch (e) {
+          return `The knot in this link cannot be inserted into O: ${e instanceof SplineError ? e.message : String(e)}`;
+        }
+        t = x!;
         return null;
       },
     };

@@ -54,7 +54,7 @@ export const pictorially: SlideSpec = {
       const etas = etaTex(ins);
       const qs = qTex(ins);
       formulas.innerHTML = [
-        ...etas.map((e, i) => `<p data-from="1" class="${step >= 1 ? "" : "later"}">${tex(e.replace(/\\eta_\d+ = /, ""))}${i === 0 ? "" : ""}</p>`),
+        ...etas.map((e) => `<p data-from="1" class="${step >= 1 ? "" : "later"}">${tex(e.replace(/\\eta_\d+ = /, ""))}</p>`),
         `<p class="${step >= 2 ? "" : "later"}">thus ${tex(qs[0]!)}</p>`,
         `<p class="${step >= 3 ? "" : "later"}">${tex(qs[1]!)}</p>`,
       ].join("");

@@ -7,13 +7,13 @@ import { sub } from "../figures/knotAxis.js";
 import { parameterMarker } from "../figures/parameterMarker.js";
 import type { SlideSpec } from "../deck/types.js";
 import { evaluate, evaluateByInsertion, greville, multiplicity, type Spline } from "../kernel/index.js";
-import { columns, para, reveal } from "./layout.js";
+import { columns, numberLink, para, reveal } from "./layout.js";
 
 export const EVAL_KNOTS = [0, 0, 0, 1, 2, 2, 4, 4, 4];
 const VALUES = [0.4, 2.2, 0.6, 2.9, 1.0, 2.6, 1.4];
 const T = 3;
 const ORDINAL = ["first", "second", "third"];
-const times = (n: number) => (n === 1 ? "once" : n === 2 ? "twice" : `${n} times`);
+const times = (n: number): string => (n === 1 ? "once" : n === 2 ? "twice" : `${n} times`);
 
 /** A polygon as drawn over its Greville abscissae. */
 export const overGreville = (s: Spline): XY[] => {
@@ -37,7 +37,6 @@ export const evaluation: SlideSpec = {
     para(algo, "Now $t$ is a Greville abscissa. Read off the value at $t$ as $f(t)$.", 0, "li");
     const status = para(text, "");
     status.classList.add("eval-status");
-    status.setAttribute("aria-live", "polite");
     const why = para(text, "");
     why.classList.add("caption");
     para(text, "This is de Boor's algorithm. Drag t, or play the steps.").classList.add("caption");
@@ -82,7 +81,7 @@ export const evaluation: SlideSpec = {
       insertion.draw(inserting === null ? null : { before: overGreville(polygons[step - 2]!), after: overGreville(inserting.spline), weights: inserting.weights }, ms);
       fig.frame.svg.classed("hide-polygon", step >= 2 && step <= 4 && inserting !== null);
       // The Greville abscissae of the polygon on screen.
-      const xi = step >= 1 ? greville(currentSpline.knots, 3) : [];
+      const xi = step >= 1 ? greville(currentSpline.knots, spline.degree) : [];
       f.layer("greville")
         .selectAll<SVGPathElement, number>("path")
         .data(xi)
@@ -99,10 +98,10 @@ export const evaluation: SlideSpec = {
         .attr("cx", (d) => r2(f.x(d.x)))
         .attr("cy", (d) => r2(f.y(d.y)));
       const m = multiplicity(EVAL_KNOTS, t);
-      why.textContent = `t = ${formatFraction(t)} occurs ${m === 0 ? "nowhere" : times(m)} in A = [${EVAL_KNOTS.join(",")}], so it takes D − ${m} = ${needed} insertion${needed === 1 ? "" : "s"}${m === 3 ? ": t is already a Greville abscissa" : ""}.`;
+      why.textContent = `t = ${formatFraction(t)} occurs ${m === 0 ? "nowhere" : times(m)} in A = [${EVAL_KNOTS.join(",")}], so it takes D − ${m} = ${needed} insertion${needed === 1 ? "" : "s"}${m === spline.degree ? ": t is already a Greville abscissa" : ""}.`;
       li2.classList.toggle("active", step >= 2 && step <= 4);
       if (step === 0) status.textContent = `A cubic on A; t = ${formatFraction(t)}.`;
-      else if (step === 1) status.textContent = `Gr(A) = {${greville(EVAL_KNOTS, 3).map(formatFraction).join(", ")}}: ${polygons[0]!.points.length} control points.`;
+      else if (step === 1) status.textContent = `Gr(A) = {${greville(EVAL_KNOTS, spline.degree).map(formatFraction).join(", ")}}: ${polygons[0]!.points.length} control points.`;
       else if (step <= 4) {
         const k = step - 1;
         status.textContent =
@@ -121,15 +120,7 @@ export const evaluation: SlideSpec = {
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      state: () => (t === T ? {} : { t: String(t) }),
-      restore(params) {
-        const v = params.get("t");
-        if (v === null) return null;
-        const x = Number(v);
-        if (!Number.isFinite(x) || x < 0 || x > 4) return `The parameter in this link ("${v}") must be a number from 0 to 4; the slide shows t = 3.`;
-        t = x;
-        return null;
-      },
+      ...numberLink("t", () => t, (v) => (t = v), { initial: T, min: 0, max: 4, what: "t" }),
     };
   },
 };

@@ -6,7 +6,7 @@ import { frame, r2, type Frame } from "../figures/frame.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import type { SlideSpec } from "../deck/types.js";
 import { deCasteljau, evaluateByInsertion, type Spline } from "../kernel/index.js";
-import { columns, para, reveal } from "./layout.js";
+import { columns, links, numberLink, para, pointsLink, reveal } from "./layout.js";
 
 const S = [0, 0, 0, 1, 1, 1];
 const POINTS: XY[] = [[0.4, 0.6], [1.6, 3.4], [5.6, 3.6], [7.4, 0.8]];
@@ -35,10 +35,12 @@ export const bezierCase: SlideSpec = {
     const spline = (): Spline => ({ degree: 3, knots: S, points });
     const curves = [curveLayer(fl.layer("curve"), { x: fl.x, y: fl.y, samplesPerSpan: 80 }), curveLayer(fr.layer("curve"), { x: fr.x, y: fr.y, samplesPerSpan: 80 })];
     const insertion = insertionLayer(fl.layer("work"), { x: fl.x, y: fl.y, labels: false });
-    const polygons = [fl, fr].map((f) =>
+    // Both figures show the same points; only the left one takes them in the tab order.
+    const polygons = [fl, fr].map((f, k) =>
       controlPolygon(f.layer("polygon"), {
         x: f.x,
         y: f.y,
+        readonly: k === 1,
         clamp: { x: [0, 8], y: [0, 4] },
         label: (i, p) => `control point ${i + 1} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
         onMove(i, to) {
@@ -100,15 +102,10 @@ export const bezierCase: SlideSpec = {
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      state: () => (t === 0.35 ? {} : { t: String(t) }),
-      restore(params) {
-        const v = params.get("t");
-        if (v === null) return null;
-        const x = Number(v);
-        if (!Number.isFinite(x) || x < 0 || x > 1) return `The parameter in this link ("${v}") must be a number from 0 to 1; the slide shows t = 0.35.`;
-        t = x;
-        return null;
-      },
+      ...links(
+        numberLink("t", () => t, (v) => (t = v), { initial: 0.35, min: 0, max: 1, what: "t" }),
+        pointsLink(() => points, (p) => (points = p), POINTS),
+      ),
     };
   },
 };

@@ -55,14 +55,14 @@ export const simpleGeneralCase: SlideSpec = {
     const d3 = para(text, "", 3, "div");
     d3.classList.add("formulas");
     d3.innerHTML = tex("f(t) = p_1 \\frac{(2-t)^2}{2} + p_2 \\left[\\frac{(2-t)t}{2} + (2-t)(t-1)\\right] + p_3 (t-1)^2");
-    para(text, "Corrected: the lecture prints the coefficient of $p_2$ as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$. With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the kernel's insertions and basis functions agree on $(2-t)(t-1)$, plotted dashed below against the printed one.", 3).classList.add("correction");
+    para(text, "Corrected: the lecture prints the coefficient of $p_2$ as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$. With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the kernel's insertions and basis functions agree on $(2-t)(t-1)$. The figure draws the printed coefficient dashed: it misses them.", 3).classList.add("correction");
     const check = para(text, "", 4);
     check.classList.add("caption");
 
     let step = 0;
     const f = frame(figure, { width: 620, height: 400, x: [1, 2], y: [-0.05, 1.05], label: "", layers: ["axes", "basis", "coef", "printed"], margin: { top: 16, right: 20, bottom: 30, left: 40 } });
     const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yTicks: [0, 0.5, 1], xTicks: [1, 1.25, 1.5, 1.75, 2], yLabel: "coefficient" });
-    para(figure, "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the kernel's basis functions f₂, f₃, f₄. Dashed: the printed coefficient of p₂.").classList.add("caption");
+    para(figure, "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the kernel's basis functions f₁, f₂, f₃ (numbered from 0, as on Basis Functions). Dashed: the printed coefficient of p₂.").classList.add("caption");
 
     function draw(): void {
       ax.draw();

@@ -4,9 +4,9 @@ import { rangeInput } from "../figures/rangeInput.js";
 import { formatFraction } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
-import { basis, evaluate, evaluateMany, type Spline } from "../kernel/index.js";
+import { basis, evaluate, evaluateMany, support, type Spline } from "../kernel/index.js";
 import { EVAL_KNOTS } from "./19-evaluation.js";
-import { columns, decodePoints, encodePoints, para, reveal } from "./layout.js";
+import { columns, links, numberLink, para, pointsLink, reveal } from "./layout.js";
 
 const POINTS: XY[] = [[0.4, 0.6], [1.0, 3.0], [2.6, 3.5], [3.8, 1.0], [5.2, 0.8], [6.2, 3.4], [7.6, 2.0]];
 
@@ -58,6 +58,7 @@ export const properties: SlideSpec = {
     let step = 0;
     let points = POINTS.map((p) => [...p] as XY);
     let moved: { index: number; before: XY[] } | null = null;
+    let dragging = false;
     const spline = (): Spline => ({ degree: 3, knots: EVAL_KNOTS, points });
     const f = frame(figure, { width: 620, height: 420, x: [0, 8], y: [0, 4], label: "", layers: ["hull", "curve", "moved", "polygon", "point"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
     const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 50 });
@@ -67,11 +68,16 @@ export const properties: SlideSpec = {
       clamp: { x: [0, 8], y: [0, 4] },
       label: (i, p) => `p${i + 1} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
       onMove(i, to) {
-        if (moved === null || moved.index !== i) moved = { index: i, before: points };
+        // The highlight compares with the curve as it was when this drag (or key press) began.
+        if (!dragging) moved = { index: i, before: points };
+        dragging = true;
         points = points.map((p, j) => (j === i ? to : p));
         draw();
       },
-      onEnd: () => ctx.stateChanged(),
+      onEnd: () => {
+        dragging = false;
+        ctx.stateChanged();
+      },
     });
 
     function draw(): void {
@@ -93,8 +99,7 @@ export const properties: SlideSpec = {
         const a = evaluateMany({ ...s, points: moved.before }, ts);
         const b = evaluateMany(s, ts);
         const changed = ts.filter((_, i) => a[2 * i] !== b[2 * i] || a[2 * i + 1] !== b[2 * i + 1]);
-        const U = [EVAL_KNOTS[0]!, ...EVAL_KNOTS, EVAL_KNOTS[EVAL_KNOTS.length - 1]!];
-        const [lo, hi] = [U[moved.index]!, U[moved.index + 4]!];
+        const [lo, hi] = support(EVAL_KNOTS, 3, moved.index);
         const seg = ts.filter((x) => x >= lo && x <= hi);
         const part = evaluateMany(s, seg);
         f.layer("moved").selectAll("path").data([seg]).join("path").attr("class", "moved-part").attr("d", (d) => d.map((_, i) => `${i === 0 ? "M" : "L"}${r2(f.x(part[2 * i]!))},${r2(f.y(part[2 * i + 1]!))}`).join(""));
@@ -111,27 +116,10 @@ export const properties: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      state: () => {
-        const s: Record<string, string> = {};
-        if (t !== 2.6) s.t = String(t);
-        if (encodePoints(points) !== encodePoints(POINTS)) s.p = encodePoints(points);
-        return s;
-      },
-      restore(params) {
-        const v = params.get("t");
-        if (v !== null) {
-          const x = Number(v);
-          if (!Number.isFinite(x) || x < 0 || x > 4) return `The parameter in this link ("${v}") must be a number from 0 to 4; the slide shows t = 2.6.`;
-          t = x;
-        }
-        const p = params.get("p");
-        if (p !== null) {
-          const decoded = decodePoints(p, 2);
-          if (decoded === null || decoded.length !== 7) return "The points in this link could not be read (7 pairs x,y); the slide shows its own.";
-          points = decoded as XY[];
-        }
-        return null;
-      },
+      ...links(
+        numberLink("t", () => t, (v) => (t = v), { initial: 2.6, min: 0, max: 4, what: "t" }),
+        pointsLink(() => points, (p) => (points = p), POINTS),
+      ),
     };
   },
 };

@@ -1,12 +1,13 @@
 import { axes } from "../figures/axes.js";
 import { basisGraph } from "../figures/basisGraph.js";
+import { formatFraction } from "../figures/fraction.js";
 import { frame } from "../figures/frame.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { sub } from "../figures/knotAxis.js";
 import { knotEditor, type KnotVectorValue } from "../figures/knotEditor.js";
 import { pieceColour } from "../figures/palette.js";
 import type { SlideSpec } from "../deck/types.js";
-import { basis, dimension, type Spline } from "../kernel/index.js";
+import { basis, dimension, support, type Spline } from "../kernel/index.js";
 import { EXAMPLES } from "./08-knot-vector.js";
 import { columns, knotVectorLink, para, reveal } from "./layout.js";
 
@@ -78,10 +79,9 @@ export const basisFunctionsAny: SlideSpec = {
 
     function focus(i: number | null): void {
       graph.highlight(i);
-      const U = [value.knots[0]!, ...value.knots, value.knots[value.knots.length - 1]!];
-      const band = i === null ? [] : [[U[i]!, U[i + value.degree + 1]!] as [number, number]];
+      const band = i === null ? [] : [support(value.knots, value.degree, i)];
       f.layer("support").selectAll("rect").data(band).join("rect").attr("class", "support-band").attr("x", (d) => f.x(d[0])).attr("width", (d) => f.x(d[1]) - f.x(d[0])).attr("y", f.y(1.1)).attr("height", f.y(-0.05) - f.y(1.1));
-      info.textContent = i === null ? "" : `f${sub(i + 1)} is positive on (${band[0]![0]}, ${band[0]![1]}) and zero elsewhere.`;
+      info.textContent = i === null ? "" : `f${sub(i)} is positive on (${formatFraction(band[0]![0])}, ${formatFraction(band[0]![1])}) and zero elsewhere.`;
     }
 
     function draw(): void {

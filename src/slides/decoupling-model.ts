@@ -1,6 +1,6 @@
 import type { XY } from "../figures/controlPolygon.js";
 import { knotEditor, type KnotVectorValue } from "../figures/knotEditor.js";
-import { decouple, deCasteljau, evaluateMany, knotRuns, type Spline } from "../kernel/index.js";
+import { breakpoints, decouple, deCasteljau, evaluateMany, type Spline } from "../kernel/index.js";
 import { EXAMPLES } from "./08-knot-vector.js";
 
 export const DECOUPLE_DEFAULT: KnotVectorValue = { knots: [0, 0, 0, 1, 2, 2, 4, 4, 4], degree: 3 };
@@ -16,9 +16,7 @@ export function splineFor(v: KnotVectorValue): Spline {
 
 /** How many more times each interior knot must be inserted to reach multiplicity D. */
 export function plan(v: KnotVectorValue): { value: number; has: number; more: number }[] {
-  return knotRuns(v.knots)
-    .slice(1, -1)
-    .map((r) => ({ value: r.value, has: r.multiplicity, more: v.degree - r.multiplicity }));
+  return breakpoints(v.knots, v.degree).map((b) => ({ value: b.value, has: b.multiplicity, more: v.degree - b.multiplicity }));
 }
 
 /** Each Bezier piece checked against the spline: de Casteljau on its points against evaluateMany. */

@@ -1,4 +1,5 @@
 import type { KnotEditor, KnotVectorValue } from "../figures/knotEditor.js";
+import { parseKnotText } from "../figures/parseKnots.js";
 import { prose } from "../figures/math.js";
 import type { SlideView } from "../deck/types.js";
 
@@ -56,9 +57,9 @@ export function encodePoints(points: readonly (readonly number[])[]): string {
 
 /** Reads encodePoints' text; null when it is not a list of points of the given dimension. */
 export function decodePoints(text: string, dim: number): number[][] | null {
-  const points = text.split(";").map((p) => p.split(",").map(Number));
-  if (points.length === 0 || points.some((p) => p.length !== dim || p.some((v) => !Number.isFinite(v)))) return null;
-  return points;
+  const points = text.split(";").map((p) => p.split(",").map(linkNumber));
+  if (points.length === 0 || points.some((p) => p.length !== dim || p.some((v) => v === null))) return null;
+  return points as number[][];
 }
 
 /** Numbers as link text: "1.2,3,-0.5" with 3 decimals. */
@@ -66,11 +67,18 @@ export function encodeValues(values: readonly number[]): string {
   return values.map((v) => String(Math.round(v * 1000) / 1000)).join(",");
 }
 
+/** A number written in a link: finite, and not an empty entry (which Number() would read as 0). */
+export function linkNumber(text: string): number | null {
+  if (text.trim() === "") return null;
+  const v = Number(text);
+  return Number.isFinite(v) ? v : null;
+}
+
 /** undefined when absent, null when not `count` finite numbers. */
 export function decodeValues(text: string | null, count: number): number[] | null | undefined {
   if (text === null) return undefined;
-  const values = text.split(",").map(Number);
-  return values.length === count && values.every(Number.isFinite) ? values : null;
+  const values = text.split(",").map(linkNumber);
+  return values.length === count && values.every((v) => v !== null) ? (values as number[]) : null;
 }
 
 /** A slide's knot vector in its link: ?knots=0,0,0,2,4,4,4&degree=3, left out when it is the default. */
@@ -82,8 +90,17 @@ export function knotVectorLink(editor: KnotEditor, defaults: KnotVectorValue): R
     },
     restore(params) {
       const knots = params.get("knots");
-      if (knots === null) return null;
-      const problems = editor.set(knots.split(",").map(Number), Number(params.get("degree") ?? String(defaults.degree)));
+      if (knots === null) {
+        const v = editor.value();
+        if (v.knots.join(",") !== defaults.knots.join(",") || v.degree !== defaults.degree) editor.set(defaults.knots, defaults.degree);
+        return null;
+      }
+      const parsed = parseKnotText(knots);
+      const degree = linkNumber(params.get("degree") ?? String(defaults.degree));
+      if (!parsed.ok) return `The knot vector in this link was refused: ${parsed.message}`;
+      if (degree === null) return "The degree in this link is not a number; the slide keeps its knot vector.";
+      // The editor keeps what it shows now if the link's vector is refused.
+      const problems = editor.set(parsed.knots, degree);
       return problems.length > 0 ? `The knot vector in this link was refused: ${problems.join(" ")}` : null;
     },
   };
@@ -95,7 +112,10 @@ export function valuesLink(get: () => readonly number[], set: (v: number[]) => v
     state: () => (encodeValues(get()) === encodeValues(defaults) ? {} : { v: encodeValues(get()) }),
     restore(params) {
       const v = decodeValues(params.get("v"), defaults.length);
-      if (v === undefined) return null;
+      if (v === undefined) {
+        set([...defaults]);
+        return null;
+      }
       if (v === null) return `The control values in this link could not be read (${defaults.length} numbers); the slide shows its own.`;
       set(v);
       return null;
@@ -109,11 +129,52 @@ export function pointsLink(get: () => readonly (readonly number[])[], set: (p: [
     state: () => (encodePoints(get()) === encodePoints(defaults) ? {} : { p: encodePoints(get()) }),
     restore(params) {
       const p = params.get("p");
-      if (p === null) return null;
+      if (p === null) {
+        set(defaults.map((q) => [q[0]!, q[1]!]));
+        return null;
+      }
       const decoded = decodePoints(p, 2);
-      if (decoded === null || decoded.length !== defaults.length) return `The points in this link could not be read (${defaults.length} pairs x,y); the slide shows its own.`;
+      if (decoded === null || decoded.length !== defaults.length) return `The points in this link could not be read (${defaults.length} pairs x,y); the slide keeps what it shows.`;
       set(decoded as [number, number][]);
       return null;
+    },
+  };
+}
+
+type Link = Required<Pick<SlideView, "state" | "restore">>;
+
+/** One number in a slide's link, within [min, max] (whole numbers only if `whole`). */
+export function numberLink(
+  name: string,
+  get: () => number,
+  set: (v: number) => void,
+  o: { initial: number; min: number; max: number; whole?: boolean; what: string },
+): Link {
+  return {
+    state: () => (get() === o.initial ? {} : { [name]: String(get()) }),
+    restore(params) {
+      const text = params.get(name);
+      if (text === null) {
+        set(o.initial);
+        return null;
+      }
+      const v = linkNumber(text);
+      if (v === null || v < o.min || v > o.max || (o.whole === true && !Number.isInteger(v))) {
+        return `The ${o.what} in this link ("${text}") must be ${o.whole === true ? "a whole number" : "a number"} from ${o.min} to ${o.max}; the slide keeps ${o.what} = ${get()}.`;
+      }
+      set(v);
+      return null;
+    },
+  };
+}
+
+/** Several links of one slide as one: their parameters together; the first problem is reported. */
+export function links(...parts: Link[]): Link {
+  return {
+    state: () => Object.assign({}, ...parts.map((p) => p.state())),
+    restore(params) {
+      const problems = parts.map((p) => p.restore(params)).filter((m): m is string => m !== null);
+      return problems.length === 0 ? null : problems.join(" ");
     },
   };
 }

@@ -46,7 +46,9 @@ describe("accessibility", () => {
     const labels = await page.locator("section.slide:not([hidden]) svg.figure").evaluateAll((svgs) => svgs.map((s) => s.getAttribute("aria-label") ?? ""));
     expect(labels.length).toBeGreaterThan(0);
     for (const label of labels) expect(label.length).toBeGreaterThan(20);
+    // A step within the slide announces nothing new, even a few frames later.
     await page.keyboard.press("ArrowRight");
+    await page.waitForTimeout(150);
     expect(await page.locator(".announcer").innerText()).toMatch(/^Slide 2 of \d+: An Issue$/);
     await page.context().close();
   });

@@ -65,7 +65,7 @@ export async function visibleMarkup(page: Page): Promise<string> {
   await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
   return page.evaluate(() => {
     // Numbers rounded; the serial numbers in the ids of form fields (which slide was built first) dropped.
-    const round = (s: string) => s.replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10)).replace(/\b(knots|defect)-\d+/g, "$1-N");
+    const round = (s: string) => s.replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10)).replace(/\b(knots|defect|insert)-\d+/g, "$1-N");
     const walk = (n: Node): string => {
       if (n.nodeType === Node.TEXT_NODE) return round(n.textContent ?? "");
       if (!(n instanceof Element)) return "";

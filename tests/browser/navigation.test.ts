@@ -59,6 +59,43 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await linked.page.context().close();
   });
 
+  it("opens an edited state from its link as it was left: An Issue after a drag at its last step", async () => {
+    const { page } = await open(deckUrl("index.html#/2/4"));
+    // Positions to the pixel: a link keeps coordinates to 3 decimals.
+    const at = (cs: Element[]) => cs.map((c) => `${Math.round(Number(c.getAttribute("cx")))},${Math.round(Number(c.getAttribute("cy")))}`);
+    const handles = () => page.locator("section.slide:not([hidden]) circle.handle").evaluateAll(at);
+    const curve = () => page.locator("section.slide:not([hidden]) path.curve").first().getAttribute("d");
+    const box = (await page.locator("section.slide:not([hidden]) circle.handle").nth(2).boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 20, box.y - 60, { steps: 3 });
+    await page.mouse.up();
+    const [before, path, link] = [await handles(), await curve(), page.url()];
+    expect(link).toMatch(/\?p=.*&moved=1$/);
+    // Away and back, and from the link in a fresh page: the same points and curve.
+    await page.locator("section.slide:not([hidden]) h2").focus();
+    await page.keyboard.press("ArrowLeft");
+    await page.keyboard.press("ArrowRight");
+    expect(await handles()).toEqual(before);
+    const fresh = await open(link);
+    expect(await fresh.page.locator("section.slide:not([hidden]) circle.handle").evaluateAll(at)).toEqual(before);
+    const fix = (d: string | null) => (d ?? "").replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m))));
+    expect(fix(await fresh.page.locator("section.slide:not([hidden]) path.curve").first().getAttribute("d"))).toBe(fix(path));
+    await page.context().close();
+    await fresh.page.context().close();
+  });
+
+  it("resets a slide's edits when a link without them is followed, and keeps the linked step", async () => {
+    const { page } = await open(deckUrl(`index.html#/${KV}/2?knots=0,0,0,1,1,1&degree=3`));
+    const label = () => page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label");
+    expect(await label()).toMatch(/\[0, 0, 0, 1, 1, 1\]/);
+    await page.evaluate((kv) => (location.hash = `#/${kv}/3`), KV);
+    await expect.poll(label).toMatch(/\[0, 0, 0, 2, 4, 4, 4\]/);
+    expect(await onScreen(page)).toMatchObject({ slide: KV, step: 3 });
+    expect(page.url()).toMatch(new RegExp(`#/${KV}/3$`));
+    await page.context().close();
+  });
+
   it("ends tweened steps in the same state as jumps (with motion on)", async () => {
     const moving = await open(deckUrl("index.html#/2/2"), { motion: true });
     await moving.page.keyboard.press("ArrowRight");

@@ -130,8 +130,12 @@ describe("the single HTML file", () => {
     expect(html).not.toMatch(/<link[^>]+stylesheet/);
     expect(html).toMatch(/data:font\/woff2;base64/);
     const { page, errors } = await open(`${pathToFileURL(file).href}#/${KV}/4`);
+    // Every request of a fresh load, from the first one on.
     const requests: string[] = [];
     page.on("request", (r) => requests.push(r.url()));
+    await page.reload();
+    await page.waitForSelector("[data-ready=true]", { state: "attached" });
+    expect(requests.length).toBeGreaterThan(0);
     expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 4 });
     expect(await page.evaluate(async () => (await document.fonts.ready, document.fonts.check("20px KaTeX_Main")))).toBe(true);
     await page.keyboard.press("ArrowLeft");

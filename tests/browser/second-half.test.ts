@@ -25,7 +25,7 @@ describe("Greville Abscissa and the de Casteljau procedure", () => {
     expect(errors).toEqual([]);
     await page.context().close();
     const bad = await open(url("Greville Abscissa", "/1?n=9"));
-    expect(await bad.page.locator(".toast").innerText()).toMatch(/must be 1 to 6/);
+    expect(await bad.page.locator(".toast").innerText()).toMatch(/must be a whole number from 1 to 6/);
     await bad.page.context().close();
   });
 
@@ -35,11 +35,10 @@ describe("Greville Abscissa and the de Casteljau procedure", () => {
     expect(await on(page, "g.level").count()).toBe(3);
     await on(page, ".t-slider input").fill("0.5");
     expect(await on(page, ".eval-status").innerText()).toMatch(/^Level 3: one point, f\(1\/2\) = /);
-    await page.keyboard.press("Home");
     await page.goto(url("The de Casteljau procedure", "/1?t=5"));
-    await page.reload();
-    await page.waitForSelector("[data-ready=true]", { state: "attached" });
-    expect(await page.locator(".toast").innerText()).toMatch(/must be a number from 0 to 1/);
+    await expect.poll(() => page.locator(".toast").innerText()).toMatch(/must be a number from 0 to 1/);
+    // The refused parameter leaves the address; what is on screen stays.
+    expect(page.url()).toMatch(/#\/14\/1\?t=0.5$/);
     await page.context().close();
   });
 
@@ -126,7 +125,7 @@ describe("Evaluation, the deck's centrepiece", () => {
     await page.context().close();
   });
 
-  it("needs fewer insertions where t is already a knot: dragging t to 2 leaves one", async () => {
+  it("moves t with the keys, and needs fewer insertions where t is already a knot (t = 2 needs one)", async () => {
     const { page } = await open(url("Evaluation", "/3"));
     const marker = on(page, ".parameter-handle");
     await marker.focus();
@@ -139,9 +138,7 @@ describe("Evaluation, the deck's centrepiece", () => {
     expect(await on(page, ".eval-status").innerText()).toBe("No second insertion: t already occurs 3 times, which is D.");
     await page.screenshot({ path: `${SHOTS}/evaluation-t-2.png` });
     await page.goto(url("Evaluation", "/1?t=9"));
-    await page.reload();
-    await page.waitForSelector("[data-ready=true]", { state: "attached" });
-    expect(await page.locator(".toast").innerText()).toMatch(/must be a number from 0 to 4; the slide shows t = 3/);
+    await expect.poll(() => page.locator(".toast").innerText()).toMatch(/must be a number from 0 to 4; the slide keeps t = 2\./);
     await page.context().close();
   });
 
@@ -189,7 +186,7 @@ describe("Properties and basis functions", () => {
     expect(label).toMatch(/^The 4 basis functions of \[0, 0, 1, 2, 2\], degree 2; their sum differs from 1 by at most /);
     expect(Number(/at most (\S+)\.$/.exec(label)![1])).toBeLessThan(1e-12);
     await on(page, "path.basis").nth(1).dispatchEvent("mouseenter");
-    expect(await on(page, ".caption").last().innerText()).toBe("f₂ is positive on (0, 2) and zero elsewhere.");
+    expect(await on(page, ".caption").last().innerText()).toBe("f₁ is positive on (0, 2) and zero elsewhere.");
     await on(page, ".knot-text").fill("0 0 1 2");
     expect(await on(page, ".knot-message").innerText()).toMatch(/^The last knot \(2\) occurs once/);
     expect(await on(page, "path.basis").count()).toBe(4);

@@ -107,6 +107,16 @@ describe("transformations return new values and never mutate their input", () =>
   });
 });
 
+describe("support", () => {
+  it("is [b_1, b_(D+1)-th padded knot] for the first basis function and refuses an index that does not exist", async () => {
+    const { support } = await import("../../src/kernel/index.js");
+    expect(support([0, 0, 0, 2, 4, 4, 4], 3, 0)).toEqual([0, 2]);
+    expect(support([0, 0, 0, 2, 4, 4, 4], 3, 2)).toEqual([0, 4]);
+    expect(support([0, 0, 0, 2, 4, 4, 4], 3, 4)).toEqual([2, 4]);
+    expect(() => support([0, 0, 0, 2, 4, 4, 4], 3, 5)).toThrow("There is no basis function 5: this knot vector has 5, numbered 0 to 4.");
+  });
+});
+
 describe("messages tell numbers apart", () => {
   it("shows every digit of a parameter that would otherwise read like the end of the domain", () => {
     const b = 53;

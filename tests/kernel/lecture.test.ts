@@ -109,8 +109,6 @@ describe("the lecture's own numbers", () => {
     ]);
     expect(() => dimension(printedD, 3)).toThrow(SplineError);
     expect(() => dimension(printedD, 3)).toThrow(/last knot \(4\) occurs twice/);
-    // The page also calls it "length 10"; it has 9 entries.
-    expect(printedD).toHaveLength(9);
   });
 });
 

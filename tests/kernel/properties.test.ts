@@ -11,6 +11,7 @@ import {
   insertKnot,
   multiplicity,
   polynomialPieces,
+  support,
   toBezier,
   type Spline,
 } from "../../src/kernel/index.js";
@@ -131,9 +132,7 @@ describe("properties of every valid spline", () => {
       fc.property(splineArb, fc.nat(), fc.double({ min: 0.5, max: 5, noNaN: true }), (spline, pick, delta) => {
         const i = pick % spline.points.length;
         const moved: Spline = { ...spline, points: spline.points.map((p, j) => (j === i ? p.map((x) => x + delta) : p)) };
-        // The support of the i-th basis function in the padded vector is [U[i], U[i+D+1]].
-        const U = [spline.knots[0]!, ...spline.knots, spline.knots[spline.knots.length - 1]!];
-        const [lo, hi] = [U[i]!, U[i + spline.degree + 1]!];
+        const [lo, hi] = support(spline.knots, spline.degree, i);
         const ts = samples(spline, 41);
         const before = evaluateMany(spline, ts);
         const after = evaluateMany(moved, ts);
