@@ -1,5 +1,6 @@
 import { SplineError } from "./errors.js";
 import { formatNumber as fmt } from "./format.js";
+import { isListLike } from "./util.js";
 import type { Point } from "./types.js";
 
 /** de Casteljau's construction: every level of interpolation, and the point it ends in. */
@@ -14,7 +15,7 @@ export interface DeCasteljau {
 
 /** The Bezier curve of `points` at s in [0, 1], by repeated linear interpolation. */
 export function deCasteljau(points: readonly Point[], s: number): DeCasteljau {
-  if (!Array.isArray(points) || points.length === 0) {
+  if (!isListLike(points) || points.length === 0) {
     throw new SplineError("no-points", "A Bezier curve needs at least one control point.");
   }
   if (typeof s !== "number" || !Number.isFinite(s)) {
@@ -23,18 +24,18 @@ export function deCasteljau(points: readonly Point[], s: number): DeCasteljau {
   if (s < 0 || s > 1) {
     throw new SplineError("parameter-out-of-domain", `The parameter s = ${fmt(s)} lies outside [0, 1].`);
   }
-  const dim = points[0]!.length;
-  points.forEach((p, i) => {
-    if (!Array.isArray(p) || p.length !== dim || dim === 0) {
-      throw new SplineError("point-dimension", `All control points must have the same number of coordinates: point 1 has ${dim}, point ${i + 1} has ${Array.isArray(p) ? p.length : 0}.`);
+  const dim = isListLike(points[0]) ? points[0].length : 0;
+  Array.from(points).forEach((p, i) => {
+    if (!isListLike(p) || p.length !== dim || dim === 0) {
+      throw new SplineError("point-dimension", `All control points must have the same number of coordinates: point 1 has ${dim}, point ${i + 1} has ${isListLike(p) ? p.length : 0}.`);
     }
-    p.forEach((x, c) => {
+    Array.from(p as ArrayLike<unknown>).forEach((x, c) => {
       if (typeof x !== "number" || !Number.isFinite(x)) {
         throw new SplineError("point-not-finite", `Coordinate ${c + 1} of control point ${i + 1} is ${fmt(x)}; it must be a finite number.`);
       }
     });
   });
-  const levels: number[][][] = [points.map((p) => [...p])];
+  const levels: number[][][] = [Array.from(points, (p) => Array.from(p))];
   let interpolations = 0;
   for (let r = 1; r < points.length; r++) {
     const prev = levels[r - 1]!;

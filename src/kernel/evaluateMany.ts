@@ -2,6 +2,7 @@ import { bezierPoints } from "./bezier.js";
 import { SplineError } from "./errors.js";
 import { formatApart, formatNumber as fmt } from "./format.js";
 import { prepare, type PowerPieces, type Prepared } from "./prepared.js";
+import { binomial } from "./util.js";
 import type { Spline } from "./types.js";
 
 /**
@@ -107,13 +108,6 @@ function badParameter(t: number, i: number, a: number, b: number): SplineError {
   return new SplineError("parameter-out-of-domain", `Parameter ${i + 1} (${formatApart(t, [a, b])}) lies outside the spline's domain [${fmt(a)}, ${fmt(b)}].`);
 }
 
-/** binomial[n][k] for n <= 32 */
-const binomial: number[][] = [];
-for (let n = 0; n <= 32; n++) {
-  const row = [1];
-  for (let k = 1; k <= n; k++) row.push(k === n ? 1 : binomial[n - 1]![k - 1]! + binomial[n - 1]![k]!);
-  binomial.push(row);
-}
 
 /**
  * Each Bezier piece sum_i B_i C(D,i) s^i (1-s)^(D-i) in power form sum_j c_j s^j, with
@@ -138,12 +132,12 @@ function powerPieces(prep: Prepared): PowerPieces {
     scale[s] = Number.isFinite(inverse) ? inverse : 0;
     const base = s * stride;
     for (let j = 0; j <= p; j++) {
-      const cj = binomial[p]?.[j] ?? binomialOf(p, j);
+      const cj = binomial(p, j);
       for (let c = 0; c < dim; c++) {
         let sum = 0;
         for (let i = 0; i <= j; i++) {
           const sign = (j - i) % 2 === 0 ? 1 : -1;
-          sum += sign * (binomial[j]?.[i] ?? binomialOf(j, i)) * bz.points[base + i * dim + c]!;
+          sum += sign * binomial(j, i) * bz.points[base + i * dim + c]!;
         }
         coef[base + j * dim + c] = cj * sum;
       }
@@ -152,8 +146,3 @@ function powerPieces(prep: Prepared): PowerPieces {
   return { count: bz.count, start: bz.start, end: bz.end, scale, coef, power: true };
 }
 
-function binomialOf(n: number, k: number): number {
-  let r = 1;
-  for (let i = 1; i <= k; i++) r = (r * (n - k + i)) / i;
-  return r;
-}

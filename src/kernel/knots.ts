@@ -1,4 +1,5 @@
 import { SplineError } from "./errors.js";
+import { isListLike } from "./util.js";
 import { formatNumber as fmt, formatTimes } from "./format.js";
 
 /** Machine-readable kinds of problem that `checkKnots` reports. */
@@ -132,9 +133,6 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
   return problems;
 }
 
-function isListLike(x: unknown): x is ArrayLike<unknown> {
-  return Array.isArray(x) || (ArrayBuffer.isView(x) && !(x instanceof DataView));
-}
 
 function isFiniteNumber(x: unknown): x is number {
   return typeof x === "number" && Number.isFinite(x);

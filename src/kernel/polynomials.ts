@@ -1,6 +1,7 @@
 import { toBezier } from "./bezier.js";
 import { derivativeAt } from "./derivative.js";
 import type { Spline } from "./types.js";
+import { binomial } from "./util.js";
 
 /** One polynomial piece of a spline in powers of t: value(t) = sum_j coefficients[j] t^j. */
 export interface PolynomialPiece {
@@ -48,8 +49,3 @@ export function polynomialPieces(spline: Spline): PolynomialPiece[] {
   });
 }
 
-function binomial(n: number, k: number): number {
-  let r = 1;
-  for (let i = 1; i <= k; i++) r = (r * (n - k + i)) / i;
-  return r;
-}

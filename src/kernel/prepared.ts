@@ -1,4 +1,5 @@
 import { SplineError } from "./errors.js";
+import { isListLike } from "./util.js";
 import { assertKnots } from "./knots.js";
 import { formatApart, formatNumber as fmt } from "./format.js";
 import type { Spline } from "./types.js";
@@ -106,9 +107,6 @@ function prepareUncached(spline: Spline): Prepared {
   return { degree, n, dim, U, P, a: knots[0]!, b: knots[m - 1]! };
 }
 
-function isListLike(x: unknown): x is ArrayLike<unknown> {
-  return Array.isArray(x) || (ArrayBuffer.isView(x) && !(x instanceof DataView));
-}
 
 /** Throws unless t is a number in the domain [a, b]. */
 export function assertParameter(prep: Prepared, t: number, what = "t"): void {
