@@ -68,8 +68,8 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
     <div class="toast" role="alert" hidden></div>
     <dialog class="contents-dialog" aria-labelledby="contents-title">
       <h2 id="contents-title">Contents</h2>
-      <label class="visually-hidden" for="contents-filter">Filter slides</label>
-      <input id="contents-filter" type="search" placeholder="Type to filter, Enter to go" autocomplete="off">
+      <label class="contents-hint" for="contents-filter">Type to filter, Enter to go</label>
+      <input id="contents-filter" type="search" autocomplete="off">
       <ol class="contents-list"></ol>
       <button type="button" class="dialog-close">Close</button>
     </dialog>
