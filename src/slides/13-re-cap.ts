@@ -1,7 +1,7 @@
+import { planeFigure } from "../figures/planeFigure.js";
 import { axes } from "../figures/axes.js";
 import { basisGraph } from "../figures/basisGraph.js";
-import { controlPolygon, type XY } from "../figures/controlPolygon.js";
-import { curveLayer } from "../figures/curve.js";
+import type { XY } from "../figures/controlPolygon.js";
 import { frame } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
 import { bezierKnots } from "./12-greville-abscissa.js";
@@ -21,14 +21,11 @@ export const reCap: SlideSpec = {
     const basisHolder = document.createElement("div");
     text.append(basisHolder);
     let points = POINTS.map((p) => [...p] as XY);
-    const f = frame(figure, { width: 620, height: 440, x: [0, 8], y: [0, 4], label: "", layers: ["curve", "polygon"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
     const knots = bezierKnots(3);
-    const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 80 });
-    const polygon = controlPolygon(f.layer("polygon"), {
-      x: f.x,
-      y: f.y,
-      clamp: { x: [0, 8], y: [0, 4] },
-      label: (i, p) => `p${i} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
+    const { frame: f, curve, polygon } = planeFigure(figure, {
+      height: 440,
+      samplesPerSpan: 80,
+      name: (i) => `p${i}`,
       onMove(i, to) {
         points = points.map((p, j) => (j === i ? to : p));
         draw();

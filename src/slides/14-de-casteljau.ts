@@ -1,8 +1,8 @@
-import { controlPolygon, type XY } from "../figures/controlPolygon.js";
-import { curveLayer } from "../figures/curve.js";
+import { planeFigure } from "../figures/planeFigure.js";
+import type { XY } from "../figures/controlPolygon.js";
 import { rangeInput } from "../figures/rangeInput.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { r2 } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
 import { deCasteljau } from "../kernel/index.js";
 import { bezierKnots } from "./12-greville-abscissa.js";
@@ -37,13 +37,11 @@ export const deCasteljauSlide: SlideSpec = {
     });
     let step = 0;
     let points = POINTS.map((p) => [...p] as XY);
-    const f = frame(figure, { width: 620, height: 440, x: [0, 8], y: [0, 4], label: "", layers: ["curve", "levels", "polygon"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
-    const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 80 });
-    const polygon = controlPolygon(f.layer("polygon"), {
-      x: f.x,
-      y: f.y,
-      clamp: { x: [0, 8], y: [0, 4] },
-      label: (i, p) => `p${i} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
+    const { frame: f, curve, polygon } = planeFigure(figure, {
+      height: 440,
+      layers: ["levels"],
+      samplesPerSpan: 80,
+      name: (i) => `p${i}`,
       onMove(i, to) {
         points = points.map((p, j) => (j === i ? to : p));
         draw();

@@ -41,7 +41,7 @@ export const knotInsertion: SlideSpec = {
     para(list, "For each $\\eta \\in Gr(A)$, express $\\eta$ as a convex combination of two adjacent elements $\\xi_i$ and $\\xi_{i+1}$ of $Gr(O)$.", 2, "li");
     para(list, "Use these coefficients to obtain $Q(\\eta)$ as a convex combination of $P(\\xi_i)$ and $P(\\xi_{i+1})$.", 3, "li");
     const etas = document.createElement("div");
-    etas.className = "formulas";
+    etas.className = "formulas two-columns";
     etas.dataset.from = "2";
     const unchanged = para(text, "", 4);
     unchanged.classList.add("caption");

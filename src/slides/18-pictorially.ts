@@ -1,6 +1,5 @@
-import { controlPolygon, type XY } from "../figures/controlPolygon.js";
-import { curveLayer } from "../figures/curve.js";
-import { frame } from "../figures/frame.js";
+import { planeFigure } from "../figures/planeFigure.js";
+import type { XY } from "../figures/controlPolygon.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { tex } from "../figures/math.js";
 import type { SlideSpec } from "../deck/types.js";
@@ -26,20 +25,16 @@ export const pictorially: SlideSpec = {
     let points = POINTS.map((p) => [...p] as XY);
     let step = 0;
     const spline = (): Spline => ({ degree: 3, knots: O, points });
-    const f = frame(figure, { width: 640, height: 420, x: [0, 8], y: [0, 4], label: "", layers: ["curve", "insertion", "polygon"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
-    const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 60 });
-    const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
-    const polygon = controlPolygon(f.layer("polygon"), {
-      x: f.x,
-      y: f.y,
-      clamp: { x: [0, 8], y: [0, 4] },
-      label: (i, p) => `p${i + 1} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
+    const { frame: f, curve, polygon } = planeFigure(figure, {
+      width: 640,
+      layers: ["insertion"],
       onMove(i, to) {
         points = points.map((p, j) => (j === i ? to : p));
         draw(0);
       },
       onEnd: () => ctx.stateChanged(),
     });
+    const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
 
     function draw(ms: number): void {
       const ins = insertKnot(spline(), 2);

@@ -1,8 +1,8 @@
-import { controlPolygon, type XY } from "../figures/controlPolygon.js";
-import { curveLayer } from "../figures/curve.js";
+import { planeFigure } from "../figures/planeFigure.js";
+import type { XY } from "../figures/controlPolygon.js";
 import { rangeInput } from "../figures/rangeInput.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { r2 } from "../figures/frame.js";
 import type { SlideSpec } from "../deck/types.js";
 import { basis, evaluate, evaluateMany, support, type Spline } from "../kernel/index.js";
 import { EVAL_KNOTS } from "./19-evaluation.js";
@@ -60,13 +60,11 @@ export const properties: SlideSpec = {
     let moved: { index: number; before: XY[] } | null = null;
     let dragging = false;
     const spline = (): Spline => ({ degree: 3, knots: EVAL_KNOTS, points });
-    const f = frame(figure, { width: 620, height: 420, x: [0, 8], y: [0, 4], label: "", layers: ["hull", "curve", "moved", "polygon", "point"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
-    const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 50 });
-    const polygon = controlPolygon(f.layer("polygon"), {
-      x: f.x,
-      y: f.y,
-      clamp: { x: [0, 8], y: [0, 4] },
-      label: (i, p) => `p${i + 1} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
+    const { frame: f, curve, polygon } = planeFigure(figure, {
+      under: ["hull"],
+      layers: ["moved"],
+      over: ["point"],
+      samplesPerSpan: 50,
       onMove(i, to) {
         // The highlight compares with the curve as it was when this drag (or key press) began.
         if (!dragging) moved = { index: i, before: points };
