@@ -285,6 +285,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
     filter.value = "";
     filter.dispatchEvent(new Event("input"));
     contents.showModal();
+    list.querySelectorAll<HTMLButtonElement>("button").forEach((b) => b.toggleAttribute("aria-current", b.dataset.slide === String(current.slide)));
     list.querySelector<HTMLButtonElement>(`button[data-slide="${current.slide}"]`)?.setAttribute("aria-current", "page");
     filter.focus();
   }

@@ -1,5 +1,6 @@
 import type { ScaleLinear } from "d3-scale";
 import { select } from "d3-selection";
+import { pointerDrag } from "./drag.js";
 import { r2, type G } from "./frame.js";
 
 export type XY = [number, number];
@@ -56,29 +57,13 @@ export function controlPolygon(g: G, o: PolygonOptions): PolygonLayer {
   }
 
   function bind(el: SVGCircleElement, i: number): void {
-    el.addEventListener("pointerdown", (e) => {
-      e.preventDefault();
-      e.stopPropagation();
-      el.setPointerCapture(e.pointerId);
-      el.focus({ preventScroll: true });
-      el.classList.add("dragging");
-      const svg = el.ownerSVGElement!;
-      const onMove = (ev: PointerEvent) => {
-        const m = svg.getScreenCTM();
-        if (m === null) return;
-        const pt = new DOMPoint(ev.clientX, ev.clientY).matrixTransform(m.inverse());
-        move(i, [o.x.invert(pt.x), o.y.invert(pt.y)]);
-      };
-      const onUp = () => {
+    pointerDrag(el, {
+      start: () => el.classList.add("dragging"),
+      move: (pt) => move(i, [o.x.invert(pt.x), o.y.invert(pt.y)]),
+      end: () => {
         el.classList.remove("dragging");
-        el.removeEventListener("pointermove", onMove);
-        el.removeEventListener("pointerup", onUp);
-        el.removeEventListener("pointercancel", onUp);
         o.onEnd?.(i);
-      };
-      el.addEventListener("pointermove", onMove);
-      el.addEventListener("pointerup", onUp);
-      el.addEventListener("pointercancel", onUp);
+      },
     });
     el.addEventListener("keydown", (e) => {
       const [dx, dy] = ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, XY>)[e.key] ?? [0, 0];

@@ -1,6 +1,7 @@
 import type { ScaleLinear } from "d3-scale";
 import { breakpoints, greville, knotRuns } from "../kernel/index.js";
 import { formatFraction } from "./fraction.js";
+import { svgPoint } from "./drag.js";
 import { r2, type G } from "./frame.js";
 
 export interface KnotAxisOptions {
@@ -32,11 +33,8 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
   if (o.onPick !== undefined) {
     const pick = o.onPick;
     hit.style("cursor", "copy").on("click", function (event: MouseEvent) {
-      const svg = (this as SVGRectElement).ownerSVGElement!;
-      const m = svg.getScreenCTM();
-      if (m === null) return;
-      const pt = new DOMPoint(event.clientX, event.clientY).matrixTransform(m.inverse());
-      pick(o.x.invert(pt.x));
+      const pt = svgPoint((this as SVGRectElement).ownerSVGElement!, event);
+      if (pt !== null) pick(o.x.invert(pt.x));
     });
   }
   return {

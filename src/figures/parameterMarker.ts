@@ -1,5 +1,6 @@
 import type { ScaleLinear } from "d3-scale";
 import { formatFraction } from "./fraction.js";
+import { pointerDrag } from "./drag.js";
 import { r2, type G } from "./frame.js";
 
 /**
@@ -29,27 +30,7 @@ export function parameterMarker(
     return Math.min(hi, Math.max(lo, o.snap ? o.snap(t) : t));
   };
   const node = handle.node()!;
-  node.addEventListener("pointerdown", (e) => {
-    e.preventDefault();
-    e.stopPropagation();
-    node.setPointerCapture(e.pointerId);
-    node.focus({ preventScroll: true });
-    const svg = node.ownerSVGElement!;
-    const move = (ev: PointerEvent) => {
-      const m = svg.getScreenCTM();
-      if (m === null) return;
-      o.onMove(clamp(o.x.invert(new DOMPoint(ev.clientX, ev.clientY).matrixTransform(m.inverse()).x)));
-    };
-    const up = () => {
-      node.removeEventListener("pointermove", move);
-      node.removeEventListener("pointerup", up);
-      node.removeEventListener("pointercancel", up);
-      o.onEnd?.();
-    };
-    node.addEventListener("pointermove", move);
-    node.addEventListener("pointerup", up);
-    node.addEventListener("pointercancel", up);
-  });
+  pointerDrag(node, { move: (pt) => o.onMove(clamp(o.x.invert(pt.x))), end: () => o.onEnd?.() });
   node.addEventListener("keydown", (e) => {
     const [lo, hi] = o.x.domain() as [number, number];
     const small = (e.shiftKey ? 0.1 : 0.01) * (hi - lo);

@@ -1,6 +1,7 @@
 import { scaleLinear } from "d3-scale";
 import { controlPolygon, type XY } from "../figures/controlPolygon.js";
 import { curveLayer } from "../figures/curve.js";
+import { svgPoint } from "../figures/drag.js";
 import { frame, r2 } from "../figures/frame.js";
 import { tween } from "../figures/motion.js";
 import type { SlideSpec } from "../deck/types.js";
@@ -97,9 +98,8 @@ export const anIssue: SlideSpec = {
     // Clicking on the figure's background adds a control point at the end of the polygon.
     f.svg.on("click", (event: MouseEvent) => {
       if ((event.target as Element).closest(".handle")) return;
-      const m = f.svg.node()!.getScreenCTM();
-      if (m === null || points.length >= MAX_POINTS) return;
-      const pt = new DOMPoint(event.clientX, event.clientY).matrixTransform(m.inverse());
+      const pt = svgPoint(f.svg.node()!, event);
+      if (pt === null || points.length >= MAX_POINTS) return;
       setPoints([...points, [f.x.invert(pt.x), f.y.invert(pt.y)]]);
     });
 
