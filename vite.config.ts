@@ -11,7 +11,9 @@ function katexWoff2Only(): Plugin {
     enforce: "pre",
     transform(code, id) {
       if (!/katex(\.min)?\.css$/.test(id)) return null;
-      return code.replace(/,\s*url\([^)]*\.woff\)\s*format\("woff"\)/g, "").replace(/,\s*url\([^)]*\.ttf\)\s*format\("truetype"\)/g, "");
+      return code
+        .replace(/,\s*url\([^)]*\.woff\)\s*format\("woff"\)/g, "")
+        .replace(/,\s*url\([^)]*\.ttf\)\s*format\("truetype"\)/g, "");
     },
   };
 }
@@ -20,7 +22,10 @@ export default defineConfig(({ mode }) => ({
   // Relative base: the built folder works from any sub-path of a web server.
   base: "./",
   plugins: [katexWoff2Only(), ...(mode === "single" ? [viteSingleFile({ removeViteModuleLoader: true })] : [])],
-  build: mode === "single" ? { outDir: "dist-single", assetsInlineLimit: Number.MAX_SAFE_INTEGER, cssCodeSplit: false } : { outDir: "dist" },
+  build:
+    mode === "single"
+      ? { outDir: "dist-single", assetsInlineLimit: Number.MAX_SAFE_INTEGER, cssCodeSplit: false }
+      : { outDir: "dist" },
   test: {
     include: ["tests/**/*.test.ts"],
     reporters: ["default", "./tests/summary-reporter.ts"],

@@ -11,14 +11,21 @@ import type { Spline } from "../src/kernel/index.js";
 const N = 1000;
 const full = new URLSearchParams(location.search).get("mode") === "full";
 let seed = 7;
-const rand = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+const rand = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
 const knots: number[] = [0, 0, 0];
 let x = 0;
 for (let i = 0; i < N - 4; i++) knots.push((x += 0.5 + rand()));
 x += 0.5 + rand();
 knots.push(x, x, x);
 let points: XY[] = Array.from({ length: N }, (_, i) => [(x * i) / (N - 1), 2 + 1.5 * Math.sin(i / 7) + rand()]);
-const f = frame(document.getElementById("figure")!, { width: 1200, height: 500, x: [0, x], y: [0, 5], label: "drag benchmark", layers: ["curve", "polygon"] });
+const f = frame(document.getElementById("figure")!, {
+  width: 1200,
+  height: 500,
+  x: [0, x],
+  y: [0, 5],
+  label: "drag benchmark",
+  layers: ["curve", "polygon"],
+});
 const spline = (): Spline => ({ degree: 3, knots, points });
 const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 24 });
 const times: number[] = [];
@@ -42,5 +49,8 @@ const polygon = controlPolygon(f.layer("polygon"), {
 });
 curve.draw(spline());
 polygon.draw(points);
-Object.assign(window, { __dragTimes: times, __samples: curve.paths().reduce((n, d) => n + (d.match(/[ML]/g)?.length ?? 0), 0) });
+Object.assign(window, {
+  __dragTimes: times,
+  __samples: curve.paths().reduce((n, d) => n + (d.match(/[ML]/g)?.length ?? 0), 0),
+});
 document.body.dataset.ready = "true";

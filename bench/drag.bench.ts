@@ -19,12 +19,18 @@ const median = (xs: number[]) => {
 const quantile = (xs: number[], q: number) => [...xs].sort((a, b) => a - b)[Math.floor(q * (xs.length - 1))]!;
 
 async function main(): Promise<void> {
-  const server = await createServer({ root: resolve(import.meta.dirname, ".."), logLevel: "warn", server: { port: 0, host: "127.0.0.1" } });
+  const server = await createServer({
+    root: resolve(import.meta.dirname, ".."),
+    logLevel: "warn",
+    server: { port: 0, host: "127.0.0.1" },
+  });
   await server.listen();
   const address = server.httpServer!.address();
   const port = typeof address === "object" && address !== null ? address.port : 0;
   const browser = await chromium.launch({ executablePath: await chromiumPath(), args: CHROMIUM_ARGS, headless: true });
-  console.log(`\nDragging one point of a 1000-point cubic spline in Chromium ${browser.version()}, ${MOVES} pointer moves.`);
+  console.log(
+    `\nDragging one point of a 1000-point cubic spline in Chromium ${browser.version()}, ${MOVES} pointer moves.`,
+  );
   for (const mode of ["changed", "full"] as const) {
     const page = await browser.newPage({ viewport: { width: 1240, height: 560 } });
     await page.goto(`http://127.0.0.1:${port}/bench/drag.html?mode=${mode}`);
@@ -34,7 +40,8 @@ async function main(): Promise<void> {
     const box = (await handle.boundingBox())!;
     const cdp = await page.context().newCDPSession(page);
     await cdp.send("Performance.enable");
-    const script = async () => ((await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "ScriptDuration")?.value ?? 0) * 1000;
+    const script = async () =>
+      ((await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "ScriptDuration")?.value ?? 0) * 1000;
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
     // Warm-up moves, not counted.

@@ -107,7 +107,9 @@ async function main(): Promise<void> {
   await loadRhino();
   const rand = random(2026);
   const mpts = (ms: number) => PARAMETERS / ms / 1000; // million points per second
-  console.log(`Degree 3, plane curves, ${PARAMETERS.toLocaleString("en")} sorted parameters; median of at least ${MIN_RUNS} runs.`);
+  console.log(
+    `Degree 3, plane curves, ${PARAMETERS.toLocaleString("en")} sorted parameters; median of at least ${MIN_RUNS} runs.`,
+  );
   console.log(`Node ${process.version}. Ratios compare contenders in this one run.\n`);
   const summary: string[] = [];
   for (const n of SIZES) {
@@ -120,14 +122,17 @@ async function main(): Promise<void> {
       const out = new Float64Array(2 * PARAMETERS);
       r.run(ts, out);
       const diff = maxDifference(out, reference);
-      if (!(diff <= 1e-9 * 100)) throw new Error(`${r.name} disagrees with the kernel at n = ${n}: max difference ${diff}`);
+      if (!(diff <= 1e-9 * 100))
+        throw new Error(`${r.name} disagrees with the kernel at n = ${n}: max difference ${diff}`);
     }
     console.log(`n = ${n} control points (${c.knots.length} knots): all ${runs.length} contenders agree to 1e-7.`);
     const results = runs.map((r) => ({ ...r, ms: time(r.run, ts, new Float64Array(2 * PARAMETERS)) }));
     const fastestPeer = results.filter((r) => r.peer).reduce((best, r) => (r.ms < best.ms ? r : best));
     for (const r of results) {
       const ratio = fastestPeer.ms / r.ms;
-      console.log(`  ${r.name.padEnd(42)} ${mpts(r.ms).toFixed(2).padStart(8)} M points/s   ${ratio.toFixed(2).padStart(6)} x fastest peer`);
+      console.log(
+        `  ${r.name.padEnd(42)} ${mpts(r.ms).toFixed(2).padStart(8)} M points/s   ${ratio.toFixed(2).padStart(6)} x fastest peer`,
+      );
     }
     const cold = results[0]!;
     const hot = results[1]!;

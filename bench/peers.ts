@@ -21,7 +21,14 @@ export type Contender = (curve: Curve) => (ts: Float64Array, out: Float64Array) 
 const padded = (k: readonly number[]) => [k[0]!, ...k, k[k.length - 1]!];
 
 export const bSpline: Contender = ({ degree, knots, points }) => {
-  const interpolate = require("b-spline") as (t: number, d: number, p: readonly Point[], k: number[], w?: number[], r?: number[]) => number[];
+  const interpolate = require("b-spline") as (
+    t: number,
+    d: number,
+    p: readonly Point[],
+    k: number[],
+    w?: number[],
+    r?: number[],
+  ) => number[];
   const U = padded(knots);
   const a = knots[0]!;
   const span = knots[knots.length - 1]! - a;
@@ -54,9 +61,17 @@ export const verbNurbs: Contender = ({ degree, knots, points }) => {
   const g = globalThis as { window?: unknown };
   g.window ??= globalThis;
   const verb = require("verb-nurbs") as {
-    geom: { NurbsCurve: { byKnotsControlPointsWeights(d: number, k: number[], p: number[][]): { point(t: number): number[] } } };
+    geom: {
+      NurbsCurve: {
+        byKnotsControlPointsWeights(d: number, k: number[], p: number[][]): { point(t: number): number[] };
+      };
+    };
   };
-  const curve = verb.geom.NurbsCurve.byKnotsControlPointsWeights(degree, padded(knots), points.map((p) => [p[0]!, p[1]!, 0]));
+  const curve = verb.geom.NurbsCurve.byKnotsControlPointsWeights(
+    degree,
+    padded(knots),
+    points.map((p) => [p[0]!, p[1]!, 0]),
+  );
   return (ts, out) => {
     for (let i = 0; i < ts.length; i++) {
       const p = curve.point(ts[i]!);
@@ -67,7 +82,12 @@ export const verbNurbs: Contender = ({ degree, knots, points }) => {
 };
 
 interface Rhino {
-  NurbsCurve: new (dimension: number, rational: boolean, order: number, count: number) => {
+  NurbsCurve: new (
+    dimension: number,
+    rational: boolean,
+    order: number,
+    count: number,
+  ) => {
     knots(): { set(i: number, k: number): void };
     points(): { set(i: number, p: number[]): void };
     pointAt(t: number): number[];

@@ -14,7 +14,10 @@ function onlyParam(): { only: number | null; problem: string | null } {
   if (raw === null) return { only: null, problem: null };
   const n = Number(raw);
   if (!Number.isInteger(n) || n < 1 || n > slides.length) {
-    return { only: null, problem: `"only=${raw}" names no slide: the deck has slides 1 to ${slides.length}. Showing the whole deck.` };
+    return {
+      only: null,
+      problem: `"only=${raw}" names no slide: the deck has slides 1 to ${slides.length}. Showing the whole deck.`,
+    };
   }
   return { only: n, problem: null };
 }
@@ -27,7 +30,8 @@ if (query.has("print")) {
   printRoot.dataset.ready = "true";
 } else {
   const { only, problem } = onlyParam();
-  if (only !== null && !/^#\/\d+/.test(location.hash)) history.replaceState(null, "", `${location.pathname}${location.search}#/${only}`);
+  if (only !== null && !/^#\/\d+/.test(location.hash))
+    history.replaceState(null, "", `${location.pathname}${location.search}#/${only}`);
   const deck = createDeck(app, slides, { embed: query.has("embed"), only });
   if (problem !== null) deck.message(problem);
   connectEmbed(deck);

@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { expect } from "vitest";
-import type { Point, Spline } from "../src/kernel/index.js";
+import type { Spline } from "../src/kernel/index.js";
 
 /** |actual - expected| <= tol * scale for every coordinate, with scale at least 1. */
 export function expectClose(actual: ArrayLike<number>, expected: ArrayLike<number>, scale = 1, tol = 1e-12): void {
@@ -57,7 +57,7 @@ export const splineArb: fc.Arbitrary<Spline> = fc
           minLength: knots.length - degree + 1,
           maxLength: knots.length - degree + 1,
         })
-        .map((points): Spline => ({ degree, knots, points: points as Point[] })),
+        .map((points): Spline => ({ degree, knots, points: points })),
     ),
   );
 

@@ -43,7 +43,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
   const stepCounts = slides.map((s) => s.steps.length);
   const built: (Built | null)[] = slides.map(() => null);
   let current = { slide: options.only ?? 1, step: 0 };
-  let visited: number[] = [];
+  const visited: number[] = [];
   let jumping = false;
   /** While a link is being applied, a slide's own state changes must not rewrite the address. */
   let restoring = false;
@@ -115,11 +115,12 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
     list.append(li);
   });
   const filter = $<HTMLInputElement>("#contents-filter");
-  const visibleItems = () => [...list.querySelectorAll<HTMLButtonElement>("button")].filter((b) => !b.closest("li")!.hidden);
+  const visibleItems = () =>
+    [...list.querySelectorAll<HTMLButtonElement>("button")].filter((b) => !b.closest("li")!.hidden);
   filter.addEventListener("input", () => {
     const q = filter.value.trim().toLowerCase();
     list.querySelectorAll<HTMLButtonElement>("button").forEach((b) => {
-      b.closest("li")!.hidden = q !== "" && !b.textContent!.toLowerCase().includes(q) && b.dataset.slide !== q;
+      b.closest("li")!.hidden = q !== "" && !b.textContent.toLowerCase().includes(q) && b.dataset.slide !== q;
     });
   });
   filter.addEventListener("keydown", (e) => {
@@ -128,13 +129,16 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
       visibleItems()[0]?.click();
     }
   });
-  host.querySelectorAll<HTMLButtonElement>(".dialog-close").forEach((b) => b.addEventListener("click", () => b.closest("dialog")!.close()));
+  host
+    .querySelectorAll<HTMLButtonElement>(".dialog-close")
+    .forEach((b) => b.addEventListener("click", () => b.closest("dialog")!.close()));
   gotoDialog.querySelector("form")!.addEventListener("submit", (e) => {
     const input = $<HTMLInputElement>("#goto-number");
     const n = Number(input.value);
     if (!Number.isInteger(n) || n < 1 || n > total) {
       e.preventDefault();
-      $<HTMLParagraphElement>(".goto-message").textContent = `There is no slide "${input.value}": type a number from 1 to ${total}.`;
+      $<HTMLParagraphElement>(".goto-message").textContent =
+        `There is no slide "${input.value}": type a number from 1 to ${total}.`;
       return;
     }
     goTo(n, 0);
@@ -218,7 +222,13 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
 
   function position(): DeckPosition {
     const spec = slides[current.slide - 1]!;
-    return { slide: current.slide, step: current.step, slideCount: total, stepCount: spec.steps.length, title: spec.title };
+    return {
+      slide: current.slide,
+      step: current.step,
+      slideCount: total,
+      stepCount: spec.steps.length,
+      title: spec.title,
+    };
   }
 
   function writeHash(push: boolean): void {
@@ -271,7 +281,7 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
 
   function previous(): void {
     if (current.step > 0) showStep(current.slide, current.step - 1, true);
-    else if (current.slide > 1 && options.only === null) goTo(current.slide - 1, stepCounts[current.slide - 2]!);
+    else if (current.slide > 1 && options.only === null) goTo(current.slide - 1, stepCounts[current.slide - 2]);
   }
 
   function goBack(): void {
@@ -285,8 +295,12 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
     filter.value = "";
     filter.dispatchEvent(new Event("input"));
     contents.showModal();
-    list.querySelectorAll<HTMLButtonElement>("button").forEach((b) => b.toggleAttribute("aria-current", b.dataset.slide === String(current.slide)));
-    list.querySelector<HTMLButtonElement>(`button[data-slide="${current.slide}"]`)?.setAttribute("aria-current", "page");
+    list
+      .querySelectorAll<HTMLButtonElement>("button")
+      .forEach((b) => b.toggleAttribute("aria-current", b.dataset.slide === String(current.slide)));
+    list
+      .querySelector<HTMLButtonElement>(`button[data-slide="${current.slide}"]`)
+      ?.setAttribute("aria-current", "page");
     filter.focus();
   }
 
@@ -362,7 +376,9 @@ export function createDeck(host: HTMLElement, slides: readonly SlideSpec[], opti
     "touchstart",
     (e) => {
       const t = e.target as Element;
-      touchStart = t.closest("[data-drag], input, select, textarea, .no-swipe") ? null : { x: e.touches[0]!.clientX, y: e.touches[0]!.clientY };
+      touchStart = t.closest("[data-drag], input, select, textarea, .no-swipe")
+        ? null
+        : { x: e.touches[0]!.clientX, y: e.touches[0]!.clientY };
     },
     { passive: true },
   );
@@ -445,5 +461,9 @@ function isTyping(target: EventTarget | null): boolean {
   if (!(target instanceof Element)) return false;
   // Sliders and radio buttons use the arrow keys themselves; buttons and checkboxes do not.
   if (target instanceof HTMLInputElement) return !["button", "checkbox", "submit"].includes(target.type);
-  return target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement || (target as HTMLElement).isContentEditable;
+  return (
+    target instanceof HTMLTextAreaElement ||
+    target instanceof HTMLSelectElement ||
+    (target as HTMLElement).isContentEditable
+  );
 }

@@ -44,7 +44,8 @@ export function connectEmbed(deck: Deck): void {
     switch (data.method as Method) {
       case "goTo": {
         const { slideCount } = deck.position();
-        if (a === undefined || a < 1 || a > slideCount) return reply({ error: `goTo needs a slide number from 1 to ${slideCount}.` });
+        if (a === undefined || a < 1 || a > slideCount)
+          return reply({ error: `goTo needs a slide number from 1 to ${slideCount}.` });
         deck.goTo(a, b ?? 0);
         const p = deck.position();
         if (p.slide !== a) return reply({ error: `This page shows slide ${p.slide} only.`, result: p });
@@ -52,7 +53,8 @@ export function connectEmbed(deck: Deck): void {
       }
       case "step": {
         const { stepCount } = deck.position();
-        if (a === undefined || a < 0 || a > stepCount) return reply({ error: `step needs a step number from 0 to ${stepCount}.` });
+        if (a === undefined || a < 0 || a > stepCount)
+          return reply({ error: `step needs a step number from 0 to ${stepCount}.` });
         deck.step(a);
         break;
       }

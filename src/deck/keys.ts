@@ -1,14 +1,5 @@
 /** The deck's keys, as reveal.js and Slidev users expect them. Pure: no DOM. */
-export type DeckAction =
-  | "next"
-  | "previous"
-  | "first"
-  | "last"
-  | "fullscreen"
-  | "contents"
-  | "close"
-  | "goto"
-  | "help";
+export type DeckAction = "next" | "previous" | "first" | "last" | "fullscreen" | "contents" | "close" | "goto" | "help";
 
 export interface KeyLike {
   key: string;

@@ -18,7 +18,10 @@ export function parseHash(hash: string, stepCounts: readonly number[]): ParsedLo
   const [path = "", query = ""] = splitOnce(raw, "?");
   const match = /^\/(\d+)(?:\/(\d+))?\/?$/.exec(path);
   if (match === null) {
-    return { ok: false, message: `The link "#${raw}" is not one this deck understands: it expects #/slide or #/slide/step, such as #/2 or #/2/1.` };
+    return {
+      ok: false,
+      message: `The link "#${raw}" is not one this deck understands: it expects #/slide or #/slide/step, such as #/2 or #/2/1.`,
+    };
   }
   const slide = Number(match[1]);
   if (slide < 1 || slide > total) {

@@ -12,7 +12,10 @@ export function buildPrint(container: HTMLElement, slides: readonly SlideSpec[])
     for (let step = 0; step <= spec.steps.length; step++) {
       const page = document.createElement("section");
       page.className = "slide print-page";
-      page.setAttribute("aria-label", `${spec.title}${spec.steps.length > 0 ? `, step ${step} of ${spec.steps.length}` : ""}`);
+      page.setAttribute(
+        "aria-label",
+        `${spec.title}${spec.steps.length > 0 ? `, step ${step} of ${spec.steps.length}` : ""}`,
+      );
       const h = document.createElement("h2");
       h.className = "slide-title";
       h.textContent = spec.title;
@@ -23,7 +26,13 @@ export function buildPrint(container: HTMLElement, slides: readonly SlideSpec[])
       foot.textContent = `${i + 1} / ${slides.length}${spec.steps.length > 0 ? ` · step ${step} of ${spec.steps.length}${step > 0 ? `: ${spec.steps[step - 1]}` : ""}` : ""}`;
       page.append(h, body, foot);
       container.append(page);
-      const context: SlideContext = { duration: () => 0, stateChanged: () => {}, announce: () => {}, linkTo: () => "#", replay: () => {} };
+      const context: SlideContext = {
+        duration: () => 0,
+        stateChanged: () => {},
+        announce: () => {},
+        linkTo: () => "#",
+        replay: () => {},
+      };
       spec.build(body, context).show(step, false);
       pages++;
     }

@@ -51,10 +51,13 @@ export function stepControls(steps: readonly string[], on: StepControlHandlers):
     play.textContent = "❚❚ Pause";
     play.setAttribute("aria-pressed", "true");
     play.setAttribute("aria-label", "Pause");
-    timer = setInterval(() => {
-      if (current >= steps.length) stop();
-      else on.go(current + 1);
-    }, BASE_INTERVAL_MS / Number(speed.value));
+    timer = setInterval(
+      () => {
+        if (current >= steps.length) stop();
+        else on.go(current + 1);
+      },
+      BASE_INTERVAL_MS / Number(speed.value),
+    );
   };
   back.addEventListener("click", () => on.go(Math.max(0, current - 1)));
   forward.addEventListener("click", () => on.go(Math.min(steps.length, current + 1)));
@@ -72,10 +75,14 @@ export function stepControls(steps: readonly string[], on: StepControlHandlers):
     update(step) {
       current = step;
       scrubber.value = String(step);
-      scrubber.setAttribute("aria-valuetext", step === 0 ? "before the first step" : `step ${step} of ${steps.length}: ${steps[step - 1]}`);
+      scrubber.setAttribute(
+        "aria-valuetext",
+        step === 0 ? "before the first step" : `step ${step} of ${steps.length}: ${steps[step - 1]}`,
+      );
       back.disabled = step === 0;
       forward.disabled = step === steps.length;
-      name.textContent = step === 0 ? `Step 0 of ${steps.length}` : `Step ${step} of ${steps.length}: ${steps[step - 1]}`;
+      name.textContent =
+        step === 0 ? `Step 0 of ${steps.length}` : `Step ${step} of ${steps.length}: ${steps[step - 1]}`;
       if (step >= steps.length && timer !== undefined) stop();
     },
     pause: stop,

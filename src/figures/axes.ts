@@ -23,8 +23,24 @@ export function axes(g: G, o: AxesOptions): { draw(): void } {
       const [yBottom, yTop] = o.y.range() as [number, number];
       const xTicks = o.xTicks ?? o.x.ticks(6);
       const yTicks = typeof o.yTicks === "number" || o.yTicks === undefined ? o.y.ticks(o.yTicks ?? 4) : o.yTicks;
-      group.selectAll("line.axis-x").data([0]).join("line").attr("class", "axis-x").attr("x1", x0).attr("x2", x1).attr("y1", yZero).attr("y2", yZero);
-      group.selectAll("line.axis-y").data([0]).join("line").attr("class", "axis-y").attr("x1", x0).attr("x2", x0).attr("y1", yBottom).attr("y2", yTop);
+      group
+        .selectAll("line.axis-x")
+        .data([0])
+        .join("line")
+        .attr("class", "axis-x")
+        .attr("x1", x0)
+        .attr("x2", x1)
+        .attr("y1", yZero)
+        .attr("y2", yZero);
+      group
+        .selectAll("line.axis-y")
+        .data([0])
+        .join("line")
+        .attr("class", "axis-y")
+        .attr("x1", x0)
+        .attr("x2", x0)
+        .attr("y1", yBottom)
+        .attr("y2", yTop);
       group
         .selectAll<SVGTextElement, number>("text.tick-x")
         .data(xTicks)

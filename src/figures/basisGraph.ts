@@ -10,8 +10,17 @@ import { pieceColour } from "./palette.js";
  */
 export function basisGraph(
   g: G,
-  o: { x: ScaleLinear<number, number>; y: ScaleLinear<number, number>; samples?: number; sum?: boolean; onFocus?(i: number | null): void },
-): { draw(knots: readonly number[], degree: number): { values: number[][]; ts: number[] }; highlight(i: number | null): void } {
+  o: {
+    x: ScaleLinear<number, number>;
+    y: ScaleLinear<number, number>;
+    samples?: number;
+    sum?: boolean;
+    onFocus?(i: number | null): void;
+  },
+): {
+  draw(knots: readonly number[], degree: number): { values: number[][]; ts: number[] };
+  highlight(i: number | null): void;
+} {
   const paths = g.append("g").attr("class", "basis-paths");
   // Basis functions that can be pointed at can be focused too: then the figure is a group of them.
   if (o.onFocus !== undefined) g.node()?.ownerSVGElement?.setAttribute("role", "group");
@@ -24,7 +33,10 @@ export function basisGraph(
       const ts = Array.from({ length: count + 1 }, (_, i) => (i === count ? b : a + ((b - a) * i) / count));
       const values = ts.map((t) => basis(knots, degree, t));
       const n = values[0]!.length;
-      const lines = Array.from({ length: n }, (_, i) => ({ i, d: ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(o.x(t))},${r2(o.y(values[k]![i]!))}`).join("") }));
+      const lines = Array.from({ length: n }, (_, i) => ({
+        i,
+        d: ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(o.x(t))},${r2(o.y(values[k]![i]!))}`).join(""),
+      }));
       paths
         .selectAll<SVGPathElement, (typeof lines)[number]>("path")
         .data(lines)
@@ -40,11 +52,21 @@ export function basisGraph(
         })
         .attr("stroke", (l) => pieceColour(l.i))
         .attr("d", (l) => l.d);
-      sumPath.attr("d", o.sum === true ? ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(o.x(t))},${r2(o.y(values[k]!.reduce((s, v) => s + v, 0)))}`).join("") : null);
+      sumPath.attr(
+        "d",
+        o.sum === true
+          ? ts
+              .map((t, k) => `${k === 0 ? "M" : "L"}${r2(o.x(t))},${r2(o.y(values[k]!.reduce((s, v) => s + v, 0)))}`)
+              .join("")
+          : null,
+      );
       return { values, ts };
     },
     highlight(i) {
-      paths.selectAll<SVGPathElement, { i: number }>("path").classed("focus", (l) => l.i === i).classed("dim", (l) => i !== null && l.i !== i);
+      paths
+        .selectAll<SVGPathElement, { i: number }>("path")
+        .classed("focus", (l) => l.i === i)
+        .classed("dim", (l) => i !== null && l.i !== i);
     },
   };
 }

@@ -66,7 +66,9 @@ export function controlPolygon(g: G, o: PolygonOptions): PolygonLayer {
       },
     });
     el.addEventListener("keydown", (e) => {
-      const [dx, dy] = ({ ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, XY>)[e.key] ?? [0, 0];
+      const [dx, dy] = (
+        { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] } as Record<string, XY>
+      )[e.key] ?? [0, 0];
       if (dx === 0 && dy === 0) return;
       if (o.vertical === true && dx !== 0) return;
       e.preventDefault();

@@ -90,7 +90,10 @@ export function curveLayer(g: G, o: CurveOptions): CurveLayer {
       render(spline, (c) => c.to >= lo && c.from <= hi);
     },
     paths() {
-      return g.selectAll<SVGPathElement, unknown>("path.curve").nodes().map((p) => p.getAttribute("d") ?? "");
+      return g
+        .selectAll<SVGPathElement, unknown>("path.curve")
+        .nodes()
+        .map((p) => p.getAttribute("d") ?? "");
     },
   };
 }

@@ -36,8 +36,12 @@ export function frame(parent: HTMLElement, o: FrameOptions): Frame {
     .attr("viewBox", `0 0 ${o.width} ${o.height}`)
     .attr("role", "img")
     .attr("aria-label", o.label);
-  const x = scaleLinear().domain(o.x).range([m.left, o.width - m.right]);
-  const y = scaleLinear().domain(o.y).range([o.height - m.bottom, m.top]);
+  const x = scaleLinear()
+    .domain(o.x)
+    .range([m.left, o.width - m.right]);
+  const y = scaleLinear()
+    .domain(o.y)
+    .range([o.height - m.bottom, m.top]);
   if (o.equalAspect === true) fitEqual(x, y);
   const layers = new Map<string, G>();
   for (const name of o.layers) layers.set(name, svg.append("g").attr("class", `layer layer-${name}`));

@@ -81,8 +81,8 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
           g.append("text").attr("class", "break-label").attr("text-anchor", "middle");
           return g;
         })
-        .each(function (l) {
-          const g = this as SVGGElement;
+        .each((l, i, nodes) => {
+          const g = nodes[i]!;
           const [y0, y1] = f.y.range() as [number, number];
           g.querySelector("line")!.setAttribute("x1", String(r2(f.x(l.a))));
           g.querySelector("line")!.setAttribute("x2", String(r2(f.x(l.a))));

@@ -19,7 +19,10 @@ export interface InsertionFrame {
  * each new point that is a true combination slides from its left old neighbour into place along
  * the old edge, labelled with its convex weights as exact fractions.
  */
-export function insertionLayer(g: G, o: { x: ScaleLinear<number, number>; y: ScaleLinear<number, number>; labels?: boolean }): {
+export function insertionLayer(
+  g: G,
+  o: { x: ScaleLinear<number, number>; y: ScaleLinear<number, number>; labels?: boolean },
+): {
   draw(frame: InsertionFrame | null, ms: number): void;
 } {
   const oldLine = g.append("polyline").attr("class", "old-polygon");
@@ -36,7 +39,12 @@ export function insertionLayer(g: G, o: { x: ScaleLinear<number, number>; y: Sca
       }
       oldLine.attr("points", frame.before.map(px).join(" "));
       newLine.attr("points", frame.after.map(px).join(" "));
-      const data = frame.weights.map((w, i) => ({ w, at: frame.after[i]!, from: frame.before[w.left]!, mixed: w.left !== w.right }));
+      const data = frame.weights.map((w, i) => ({
+        w,
+        at: frame.after[i]!,
+        from: frame.before[w.left]!,
+        mixed: w.left !== w.right,
+      }));
       const sel = points
         .selectAll<SVGGElement, (typeof data)[number]>("g.q")
         .data(data)
@@ -49,13 +57,21 @@ export function insertionLayer(g: G, o: { x: ScaleLinear<number, number>; y: Sca
         .classed("mixed", (d) => d.mixed);
       const circles = sel.select<SVGCircleElement>("circle");
       // Mixed points start where their left neighbour was and slide into place.
-      if (ms > 0) circles.filter((d) => d.mixed).attr("cx", (d) => r2(o.x(d.from[0]))).attr("cy", (d) => r2(o.y(d.from[1])));
+      if (ms > 0)
+        circles
+          .filter((d) => d.mixed)
+          .attr("cx", (d) => r2(o.x(d.from[0])))
+          .attr("cy", (d) => r2(o.y(d.from[1])));
       tween(circles, ms, { cx: (d) => r2(o.x(d.at[0])), cy: (d) => r2(o.y(d.at[1])) });
       sel
         .select("text")
         .attr("x", (d) => r2(o.x(d.at[0])))
         .attr("y", (d) => r2(o.y(d.at[1]) - 14))
-        .text((d) => (o.labels === false || !d.mixed ? "" : `${formatFraction(1 - d.w.weight)}·p${d.w.left + 1} + ${formatFraction(d.w.weight)}·p${d.w.right + 1}`));
+        .text((d) =>
+          o.labels === false || !d.mixed
+            ? ""
+            : `${formatFraction(1 - d.w.weight)}·p${d.w.left + 1} + ${formatFraction(d.w.weight)}·p${d.w.right + 1}`,
+        );
     },
   };
 }

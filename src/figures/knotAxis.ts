@@ -31,9 +31,10 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
   const stacks = g.append("g").attr("class", "knot-stacks");
   const marks = g.append("g").attr("class", "greville-marks");
   if (o.onPick !== undefined) {
-    const pick = o.onPick;
-    hit.style("cursor", "copy").on("click", function (event: MouseEvent) {
-      const pt = svgPoint((this as SVGRectElement).ownerSVGElement!, event);
+    const onPick = o.onPick.bind(o);
+    const pick = (v: number) => onPick(v);
+    hit.style("cursor", "copy").on("click", (event: MouseEvent) => {
+      const pt = svgPoint(hit.node()!.ownerSVGElement!, event);
       if (pt !== null) pick(o.x.invert(pt.x));
     });
   }
@@ -42,8 +43,16 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
       const runs = knotRuns(knots);
       const a = runs[0]!.value;
       const b = runs[runs.length - 1]!.value;
-      line.attr("x1", r2(o.x(a))).attr("x2", r2(o.x(b))).attr("y1", y).attr("y2", y);
-      hit.attr("x", r2(o.x(a))).attr("width", r2(o.x(b) - o.x(a))).attr("y", y - 40).attr("height", 56);
+      line
+        .attr("x1", r2(o.x(a)))
+        .attr("x2", r2(o.x(b)))
+        .attr("y1", y)
+        .attr("y2", y);
+      hit
+        .attr("x", r2(o.x(a)))
+        .attr("width", r2(o.x(b) - o.x(a)))
+        .attr("y", y - 40)
+        .attr("height", 56);
       const defects = new Map(breakpoints(knots, degree).map((bp) => [bp.value, bp]));
       const stack = stacks
         .selectAll<SVGGElement, (typeof runs)[number]>("g.knot")
@@ -64,7 +73,11 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
         .attr("r", 5)
         .attr("cx", 0)
         .attr("cy", (i) => -9 - i * 12);
-      stack.select("text.knot-value").attr("y", 20).attr("text-anchor", "middle").text((r) => formatFraction(r.value));
+      stack
+        .select("text.knot-value")
+        .attr("y", 20)
+        .attr("text-anchor", "middle")
+        .text((r) => formatFraction(r.value));
       stack
         .select("text.knot-defect")
         .attr("y", 38)

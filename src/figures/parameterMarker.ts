@@ -9,7 +9,15 @@ import { r2, type G } from "./frame.js";
  */
 export function parameterMarker(
   g: G,
-  o: { x: ScaleLinear<number, number>; baseline: number; top: number; name?: string; onMove(t: number): void; onEnd?(): void; snap?: (t: number) => number },
+  o: {
+    x: ScaleLinear<number, number>;
+    baseline: number;
+    top: number;
+    name?: string;
+    onMove(t: number): void;
+    onEnd?(): void;
+    snap?: (t: number) => number;
+  },
 ): { draw(t: number): void } {
   const name = o.name ?? "t";
   // A figure holding a control to focus is a group, not a picture.
@@ -34,7 +42,16 @@ export function parameterMarker(
   node.addEventListener("keydown", (e) => {
     const [lo, hi] = o.x.domain() as [number, number];
     const small = (e.shiftKey ? 0.1 : 0.01) * (hi - lo);
-    const to = ({ ArrowLeft: current - small, ArrowDown: current - small, ArrowRight: current + small, ArrowUp: current + small, Home: lo, End: hi } as Record<string, number>)[e.key];
+    const to = (
+      {
+        ArrowLeft: current - small,
+        ArrowDown: current - small,
+        ArrowRight: current + small,
+        ArrowUp: current + small,
+        Home: lo,
+        End: hi,
+      } as Record<string, number>
+    )[e.key];
     if (to === undefined) return;
     e.preventDefault();
     e.stopPropagation();

@@ -15,7 +15,8 @@ export function parseKnotText(text: string): ParsedKnots {
     if (value === null) return { ok: false, message: `Entry ${i + 1} ("${entry}") is not a number.` };
     knots.push(value);
   }
-  if (knots.length > 200) return { ok: false, message: `That is ${knots.length} knots; this editor takes at most 200.` };
+  if (knots.length > 200)
+    return { ok: false, message: `That is ${knots.length} knots; this editor takes at most 200.` };
   return { ok: true, knots };
 }
 

@@ -14,7 +14,11 @@ export interface PiecewiseGraphOptions {
 }
 
 /** The values of the `order`-th derivative along each piece, ends included (left-hand at the right end). */
-export function pieceSamples(spline: Spline, order: number, samples = 48): { interval: [number, number]; ts: number[]; values: number[] }[] {
+export function pieceSamples(
+  spline: Spline,
+  order: number,
+  samples = 48,
+): { interval: [number, number]; ts: number[]; values: number[] }[] {
   return toBezier(spline).map(({ interval, points }) => {
     const piece = segmentSpline(spline.degree, interval, points);
     const [a, b] = interval;

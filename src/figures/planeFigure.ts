@@ -24,7 +24,10 @@ export interface PlaneFigureOptions {
  * The plane figure most slides share: the box [0, 8] × [0, 4], a curve drawn with evaluateMany,
  * and on top a control polygon whose points can be dragged or moved with the keys.
  */
-export function planeFigure(parent: HTMLElement, o: PlaneFigureOptions): { frame: Frame; curve: CurveLayer; polygon: PolygonLayer } {
+export function planeFigure(
+  parent: HTMLElement,
+  o: PlaneFigureOptions,
+): { frame: Frame; curve: CurveLayer; polygon: PolygonLayer } {
   const f = frame(parent, {
     width: o.width ?? 620,
     height: o.height ?? 420,

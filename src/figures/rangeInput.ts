@@ -6,7 +6,15 @@ import { formatFraction } from "./fraction.js";
  */
 export function rangeInput(
   parent: HTMLElement,
-  o: { label: string; min: number; max: number; step: number; value: number; onInput(v: number): void; onChange?(v: number): void },
+  o: {
+    label: string;
+    min: number;
+    max: number;
+    step: number;
+    value: number;
+    onInput(v: number): void;
+    onChange?(v: number): void;
+  },
 ): { set(v: number): void } {
   const root = document.createElement("label");
   root.className = "t-slider";

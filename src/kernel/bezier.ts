@@ -96,7 +96,10 @@ export function decouple(spline: Spline): Decoupling {
   const segments: BezierSegment[] = [];
   const runs = knotRuns(current.knots);
   for (let s = 0; s + 1 < runs.length; s++) {
-    segments.push({ interval: [runs[s]!.value, runs[s + 1]!.value], points: current.points.slice(s * D, s * D + D + 1).map((q) => [...q]) });
+    segments.push({
+      interval: [runs[s]!.value, runs[s + 1]!.value],
+      points: current.points.slice(s * D, s * D + D + 1).map((q) => [...q]),
+    });
   }
   return { steps, spline: current, segments };
 }

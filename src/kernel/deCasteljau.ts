@@ -27,11 +27,17 @@ export function deCasteljau(points: readonly Point[], s: number): DeCasteljau {
   const dim = isListLike(points[0]) ? points[0].length : 0;
   Array.from(points).forEach((p, i) => {
     if (!isListLike(p) || p.length !== dim || dim === 0) {
-      throw new SplineError("point-dimension", `All control points must have the same number of coordinates: point 1 has ${dim}, point ${i + 1} has ${isListLike(p) ? p.length : 0}.`);
+      throw new SplineError(
+        "point-dimension",
+        `All control points must have the same number of coordinates: point 1 has ${dim}, point ${i + 1} has ${isListLike(p) ? p.length : 0}.`,
+      );
     }
     Array.from(p as ArrayLike<unknown>).forEach((x, c) => {
       if (typeof x !== "number" || !Number.isFinite(x)) {
-        throw new SplineError("point-not-finite", `Coordinate ${c + 1} of control point ${i + 1} is ${fmt(x)}; it must be a finite number.`);
+        throw new SplineError(
+          "point-not-finite",
+          `Coordinate ${c + 1} of control point ${i + 1} is ${fmt(x)}; it must be a finite number.`,
+        );
       }
     });
   });

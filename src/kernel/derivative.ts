@@ -12,7 +12,10 @@ export function derivativeAt(spline: Spline, t: number, order: number): number[]
   const prep = prepare(spline);
   assertParameter(prep, t);
   if (typeof order !== "number" || !Number.isInteger(order) || order < 0) {
-    throw new SplineError("invalid-order", `The order of a derivative must be a whole number, 0 or more; it is ${fmt(order)}.`);
+    throw new SplineError(
+      "invalid-order",
+      `The order of a derivative must be a whole number, 0 or more; it is ${fmt(order)}.`,
+    );
   }
   const { degree: p, dim, P } = prep;
   const out = new Array<number>(dim).fill(0);
@@ -64,7 +67,7 @@ export function basisDerivativesAt(prep: Prepared, k: number, t: number, order: 
       const A2 = a[s2]!;
       if (r >= q) {
         A2[0] = A1[0]! / ndu[pk + 1]![rk]!;
-        d = A2[0]! * ndu[rk]![pk]!;
+        d = A2[0] * ndu[rk]![pk]!;
       }
       const j1 = rk >= -1 ? 1 : -rk;
       const j2 = r - 1 <= pk ? q - 1 : p - r;

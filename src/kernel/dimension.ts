@@ -75,7 +75,13 @@ export function countDimension(knots: readonly number[], degree: number): Dimens
   const junctions: Junction[] = breakpoints(knots, degree).map((bp, i) => {
     const relations: Relation[] = [];
     for (let order = 0; order <= degree - bp.defect; order++) {
-      relations.push({ at: bp.value, order, left: i + 1, right: i + 2, coefficients: monomialDerivativeRow(bp.value, order, degree) });
+      relations.push({
+        at: bp.value,
+        order,
+        left: i + 1,
+        right: i + 2,
+        coefficients: monomialDerivativeRow(bp.value, order, degree),
+      });
     }
     return { at: bp.value, left: i + 1, right: i + 2, defect: bp.defect, continuity: bp.continuity, relations };
   });

@@ -23,7 +23,10 @@ export function evaluateMany(spline: Spline, ts: ArrayLike<number>, into?: Float
   const { count, start, end, scale, coef, power } = pieces;
   const N = ts.length;
   if (into !== undefined && into.length < N * dim) {
-    throw new SplineError("invalid-spline", `The output array holds ${into.length} numbers; ${N} points of dimension ${dim} need ${N * dim}.`);
+    throw new SplineError(
+      "invalid-spline",
+      `The output array holds ${into.length} numbers; ${N} points of dimension ${dim} need ${N * dim}.`,
+    );
   }
   const out = into ?? new Float64Array(N * dim);
   const stride = (p + 1) * dim;
@@ -54,15 +57,16 @@ export function evaluateMany(spline: Spline, ts: ArrayLike<number>, into?: Float
         }
         out[o] = x;
         out[o + 1] = y;
-      } else for (let c = 0; c < dim; c++) {
-        let k = base + p * dim + c;
-        let acc = coef[k]!;
-        for (let j = p; j > 0; j--) {
-          k -= dim;
-          acc = acc * u + coef[k]!;
+      } else
+        for (let c = 0; c < dim; c++) {
+          let k = base + p * dim + c;
+          let acc = coef[k]!;
+          for (let j = p; j > 0; j--) {
+            k -= dim;
+            acc = acc * u + coef[k]!;
+          }
+          out[o + c] = acc;
         }
-        out[o + c] = acc;
-      }
       if (++i === N) break;
       t = ts[i]!;
     } while (t >= st && t < hi && t <= b);
@@ -76,7 +80,15 @@ export const POWER_FORM_MAX_DEGREE = 6;
 let scratch = new Float64Array(64);
 
 /** de Casteljau on the Bezier points at points[base ..], written to out[o ..]. */
-function deCasteljauInto(points: Float64Array, base: number, p: number, dim: number, u: number, out: Float64Array, o: number): void {
+function deCasteljauInto(
+  points: Float64Array,
+  base: number,
+  p: number,
+  dim: number,
+  u: number,
+  out: Float64Array,
+  o: number,
+): void {
   const size = (p + 1) * dim;
   if (scratch.length < size) scratch = new Float64Array(2 * size);
   const d = scratch;
@@ -105,9 +117,11 @@ function badParameter(t: number, i: number, a: number, b: number): SplineError {
   if (typeof t !== "number" || !Number.isFinite(t)) {
     return new SplineError("parameter-not-finite", `Parameter ${i + 1} is ${fmt(t)}; it must be a finite number.`);
   }
-  return new SplineError("parameter-out-of-domain", `Parameter ${i + 1} (${formatApart(t, [a, b])}) lies outside the spline's domain [${fmt(a)}, ${fmt(b)}].`);
+  return new SplineError(
+    "parameter-out-of-domain",
+    `Parameter ${i + 1} (${formatApart(t, [a, b])}) lies outside the spline's domain [${fmt(a)}, ${fmt(b)}].`,
+  );
 }
-
 
 /**
  * Each Bezier piece sum_i B_i C(D,i) s^i (1-s)^(D-i) in power form sum_j c_j s^j, with
@@ -145,4 +159,3 @@ function powerPieces(prep: Prepared): PowerPieces {
   }
   return { count: bz.count, start: bz.start, end: bz.end, scale, coef, power: true };
 }
-

@@ -1,6 +1,6 @@
 /** Numbers as a message to a student shows them: whole numbers plainly, others to 6 digits. */
 export function formatNumber(x: unknown): string {
-  if (typeof x !== "number") return x === undefined ? "nothing" : JSON.stringify(x) ?? String(x);
+  if (typeof x !== "number") return x === undefined ? "nothing" : describeValue(x);
   if (Number.isNaN(x)) return "NaN";
   if (x === Infinity) return "infinity";
   if (x === -Infinity) return "minus infinity";
@@ -19,4 +19,18 @@ export function formatTimes(count: number): string {
 export function formatApart(x: number, others: readonly number[]): string {
   const short = formatNumber(x);
   return others.some((o) => o !== x && formatNumber(o) === short) ? String(x) : short;
+}
+
+/** A value that is not a number, named for a message; never throws (BigInt, cycles, Proxies). */
+function describeValue(x: unknown): string {
+  try {
+    if (typeof x === "bigint") return `${x.toString()}n`;
+    if (typeof x === "string") return JSON.stringify(x);
+    if (x === null || typeof x === "boolean") return String(x);
+    if (typeof x === "function") return "a function";
+    if (typeof x === "symbol") return "a symbol";
+    return JSON.stringify(x) ?? "an object";
+  } catch {
+    return Array.isArray(x) ? "a list" : "an object";
+  }
 }

@@ -6,7 +6,15 @@ export type { Point, Spline } from "./types.js";
 export { SplineError, type SplineErrorCode } from "./errors.js";
 export { checkKnots, knotRuns, multiplicity, type KnotProblem, type KnotProblemCode, type KnotRun } from "./knots.js";
 export { breakpoints, distinctKnots, type Breakpoint } from "./breakpoints.js";
-export { dimension, countDimension, monomialDerivativeRow, type DimensionCount, type Piece, type Junction, type Relation } from "./dimension.js";
+export {
+  dimension,
+  countDimension,
+  monomialDerivativeRow,
+  type DimensionCount,
+  type Piece,
+  type Junction,
+  type Relation,
+} from "./dimension.js";
 export { greville } from "./greville.js";
 export { support } from "./support.js";
 export { insertKnot, type Insertion, type InsertionWeight } from "./insert.js";

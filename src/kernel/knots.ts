@@ -63,7 +63,7 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
   }
   const m = knots.length;
   if (m === 0) {
-    const need = degreeOk ? ` A degree-${degree} knot vector needs at least ${2 * (degree as number)} entries.` : "";
+    const need = degreeOk ? ` A degree-${degree} knot vector needs at least ${2 * degree} entries.` : "";
     problems.push({ code: "empty", index: null, message: `The knot vector is empty.${need}` });
     return problems;
   }
@@ -76,7 +76,11 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
       problems.push({ code: "not-a-number", index: i, message: `Knot ${i + 1} (${fmt(x)}) is not a number.` });
     } else if (!Number.isFinite(x)) {
       entriesOk = false;
-      problems.push({ code: "not-finite", index: i, message: `Knot ${i + 1} is ${fmt(x)}; knots must be finite numbers.` });
+      problems.push({
+        code: "not-finite",
+        index: i,
+        message: `Knot ${i + 1} is ${fmt(x)}; knots must be finite numbers.`,
+      });
     }
   }
 
@@ -95,7 +99,7 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
   }
   if (!entriesOk || !ordered || !degreeOk) return problems;
 
-  const D = degree as number;
+  const D = degree;
   const runs = knotRuns(knots as readonly number[]);
   for (const run of runs) {
     if (run.multiplicity > D) {
@@ -132,7 +136,6 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
   }
   return problems;
 }
-
 
 function isFiniteNumber(x: unknown): x is number {
   return typeof x === "number" && Number.isFinite(x);

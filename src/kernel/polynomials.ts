@@ -11,7 +11,11 @@ export interface PolynomialPiece {
 }
 
 /** A Bezier segment of a decoupled spline, as a spline of its own on [a, b]. */
-export function segmentSpline(degree: number, interval: readonly [number, number], points: readonly (readonly number[])[]): Spline {
+export function segmentSpline(
+  degree: number,
+  interval: readonly [number, number],
+  points: readonly (readonly number[])[],
+): Spline {
   const [a, b] = interval;
   return { degree, knots: [...Array<number>(degree).fill(a), ...Array<number>(degree).fill(b)], points };
 }
@@ -48,4 +52,3 @@ export function polynomialPieces(spline: Spline): PolynomialPiece[] {
     return { interval, coefficients };
   });
 }
-

@@ -95,7 +95,10 @@ function prepareUncached(spline: Spline): Prepared {
     for (let c = 0; c < dim; c++) {
       const x: unknown = p[c];
       if (typeof x !== "number" || !Number.isFinite(x)) {
-        throw new SplineError("point-not-finite", `Coordinate ${c + 1} of control point ${i + 1} is ${fmt(x)}; it must be a finite number.`);
+        throw new SplineError(
+          "point-not-finite",
+          `Coordinate ${c + 1} of control point ${i + 1} is ${fmt(x)}; it must be a finite number.`,
+        );
       }
       P[i * dim + c] = x;
     }
@@ -106,7 +109,6 @@ function prepareUncached(spline: Spline): Prepared {
   U[m + 1] = knots[m - 1]!;
   return { degree, n, dim, U, P, a: knots[0]!, b: knots[m - 1]! };
 }
-
 
 /** Throws unless t is a number in the domain [a, b]. */
 export function assertParameter(prep: Prepared, t: number, what = "t"): void {

@@ -10,7 +10,10 @@ export function support(knots: readonly number[], degree: number, i: number): [n
   assertKnots(knots, degree);
   const n = knots.length - degree + 1;
   if (!Number.isInteger(i) || i < 0 || i >= n) {
-    throw new SplineError("point-count", `There is no basis function ${i}: this knot vector has ${n}, numbered 0 to ${n - 1}.`);
+    throw new SplineError(
+      "point-count",
+      `There is no basis function ${i}: this knot vector has ${n}, numbered 0 to ${n - 1}.`,
+    );
   }
   const m = knots.length;
   const U = (j: number) => knots[Math.min(m - 1, Math.max(0, j - 1))]!;

@@ -7,7 +7,15 @@ import { dimension, type Spline } from "../kernel/index.js";
 import { pointsLink } from "./layout.js";
 
 const KNOTS = [0, 0, 0, 1, 2, 3, 4, 4, 4];
-const DEFAULT: XY[] = [[0.4, 1.2], [1.2, 3.6], [2.6, 0.6], [4, 3.3], [5.4, 0.9], [6.8, 3.4], [7.6, 1.6]];
+const DEFAULT: XY[] = [
+  [0.4, 1.2],
+  [1.2, 3.6],
+  [2.6, 0.6],
+  [4, 3.3],
+  [5.4, 0.9],
+  [6.8, 3.4],
+  [7.6, 1.6],
+];
 
 export const title: SlideSpec = {
   title: "B-Splines",
@@ -22,7 +30,15 @@ export const title: SlideSpec = {
     holder.className = "title-figure";
     root.append(holder);
     let points = DEFAULT.map((p) => [...p] as XY);
-    const f = frame(holder, { width: 1000, height: 330, x: [0, 8], y: [0, 4], label: "", layers: ["curve", "polygon", "knots"], margin: { top: 10, right: 10, bottom: 50, left: 10 } });
+    const f = frame(holder, {
+      width: 1000,
+      height: 330,
+      x: [0, 8],
+      y: [0, 4],
+      label: "",
+      layers: ["curve", "polygon", "knots"],
+      margin: { top: 10, right: 10, bottom: 50, left: 10 },
+    });
     const spline = (): Spline => ({ degree: 3, knots: KNOTS, points });
     const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y });
     const axis = knotAxis(f.layer("knots"), { x: f.x.copy().domain([0, 4]), baseline: 305 });
@@ -40,7 +56,9 @@ export const title: SlideSpec = {
       onEnd: () => ctx.stateChanged(),
     });
     const describe = () =>
-      f.describe(`A cubic B-spline on the knot vector [${KNOTS.join(",")}]: ${dimension(KNOTS, 3)} control points, which can be dragged.`);
+      f.describe(
+        `A cubic B-spline on the knot vector [${KNOTS.join(",")}]: ${dimension(KNOTS, 3)} control points, which can be dragged.`,
+      );
     const draw = () => {
       curve.draw(spline());
       polygon.draw(points);
@@ -50,7 +68,11 @@ export const title: SlideSpec = {
     draw();
     return {
       show: () => draw(),
-      ...pointsLink(() => points, (p) => ((points = p), draw()), DEFAULT),
+      ...pointsLink(
+        () => points,
+        (p) => ((points = p), draw()),
+        DEFAULT,
+      ),
     };
   },
 };

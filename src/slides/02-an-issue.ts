@@ -10,8 +10,17 @@ import { columns, decodePoints, encodePoints, para, reveal, toolbar } from "./la
 
 /** A long curve with many convolutions: the lecture's picture, as control points. */
 const DEFAULT: XY[] = [
-  [0.3, 1], [0.9, 3.4], [1.8, 0.4], [2.6, 3.6], [3.4, 0.5], [4.1, 3.2],
-  [4.9, 0.7], [5.6, 3.5], [6.4, 0.6], [7.1, 3.1], [7.7, 1.4],
+  [0.3, 1],
+  [0.9, 3.4],
+  [1.8, 0.4],
+  [2.6, 3.6],
+  [3.4, 0.5],
+  [4.1, 3.2],
+  [4.9, 0.7],
+  [5.6, 3.5],
+  [6.4, 0.6],
+  [7.1, 3.1],
+  [7.7, 1.4],
 ];
 const MAX_POINTS = 24;
 const SAMPLES = 200;
@@ -21,7 +30,13 @@ const S = 0.5;
 /** Interpolations per point for 2 to MAX_POINTS control points, counted by the kernel's de Casteljau. */
 const COUNTS = Array.from({ length: MAX_POINTS - 1 }, (_, i) => {
   const k = i + 2;
-  return { points: k, cost: deCasteljau(Array.from({ length: k }, (): XY => [0, 0]), 0).interpolations };
+  return {
+    points: k,
+    cost: deCasteljau(
+      Array.from({ length: k }, (): XY => [0, 0]),
+      0,
+    ).interpolations,
+  };
 });
 
 /** The Bezier curve of points, as the kernel's degree n spline on the knot vector [0..0, 1..1]. */
@@ -33,12 +48,25 @@ export function bezierSpline(points: readonly XY[]): Spline {
 export const anIssue: SlideSpec = {
   title: "An Issue",
   pages: "2",
-  steps: ["Option 1: one Bézier curve", "de Casteljau at one point", "The cost grows as the square", "Every point pulls on the whole curve"],
+  steps: [
+    "Option 1: one Bézier curve",
+    "de Casteljau at one point",
+    "The cost grows as the square",
+    "Every point pulls on the whole curve",
+  ],
   build(root, ctx) {
     const { text, figure } = columns(root, "figure");
     para(text, "Suppose we are to model a long curve with many convolutions. How does the Bézier paradigm do?");
-    para(text, "Option 1: use as many control points as required to model the curve: one Bézier curve through all of them.", 1);
-    para(text, "Problem: as the number of control points increases, the time to evaluate, which is $O(n^2)$, increases as the square of this quantity. This can be very expensive.", 3);
+    para(
+      text,
+      "Option 1: use as many control points as required to model the curve: one Bézier curve through all of them.",
+      1,
+    );
+    para(
+      text,
+      "Problem: as the number of control points increases, the time to evaluate, which is $O(n^2)$, increases as the square of this quantity. This can be very expensive.",
+      3,
+    );
     const chartHolder = document.createElement("div");
     chartHolder.className = "cost-chart-holder";
     chartHolder.dataset.from = "3";
@@ -69,7 +97,15 @@ export const anIssue: SlideSpec = {
     const ghost = f.layer("ghost").append("path").attr("class", "ghost-curve");
     const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: SAMPLES, className: "bezier" });
     const levelsLayer = f.layer("levels");
-    const chartFrame = frame(chartHolder, { width: 420, height: 150, x: [2, MAX_POINTS], y: [0, 1], label: "", layers: ["bars"], margin: { top: 8, right: 8, bottom: 30, left: 8 } });
+    const chartFrame = frame(chartHolder, {
+      width: 420,
+      height: 150,
+      x: [2, MAX_POINTS],
+      y: [0, 1],
+      label: "",
+      layers: ["bars"],
+      margin: { top: 8, right: 8, bottom: 30, left: 8 },
+    });
     const chart = chartFrame.layer("bars");
 
     const polygon = controlPolygon(f.layer("polygon"), {
@@ -104,8 +140,16 @@ export const anIssue: SlideSpec = {
     });
 
     const tools = toolbar(figure, [
-      ["Add point", () => setPoints([...points, nextPoint(points)]), "Add a control point at the end (or click the figure)"],
-      ["Remove point", () => setPoints(points.length > 3 ? points.slice(0, -1) : points), "Remove the last control point"],
+      [
+        "Add point",
+        () => setPoints([...points, nextPoint(points)]),
+        "Add a control point at the end (or click the figure)",
+      ],
+      [
+        "Remove point",
+        () => setPoints(points.length > 3 ? points.slice(0, -1) : points),
+        "Remove the last control point",
+      ],
       ["Reset", () => setPoints(DEFAULT.map((p) => [...p] as XY)), "Back to the lecture's example"],
     ]);
     tools.classList.add("no-swipe");
@@ -149,7 +193,9 @@ export const anIssue: SlideSpec = {
           g.append("polyline");
           return g;
         });
-      lv.select("polyline").attr("points", (level) => level.map((p) => `${r2(f.x(p[0]!))},${r2(f.y(p[1]!))}`).join(" "));
+      lv.select("polyline").attr("points", (level) =>
+        level.map((p) => `${r2(f.x(p[0]!))},${r2(f.y(p[1]!))}`).join(" "),
+      );
       lv.selectAll<SVGCircleElement, number[]>("circle")
         .data((level) => level)
         .join("circle")
@@ -176,8 +222,14 @@ export const anIssue: SlideSpec = {
     function drawChart(visible: boolean, n: number, ms: number): void {
       const counts = COUNTS;
       const cx = chartFrame.x;
-      const cy = scaleLinear().domain([0, counts[counts.length - 1]!.cost]).range([chartFrame.y(0), chartFrame.y(1)]);
-      const bars = chart.selectAll<SVGRectElement, (typeof counts)[number]>("rect.bar").data(counts).join("rect").attr("class", "bar");
+      const cy = scaleLinear()
+        .domain([0, counts[counts.length - 1]!.cost])
+        .range([chartFrame.y(0), chartFrame.y(1)]);
+      const bars = chart
+        .selectAll<SVGRectElement, (typeof counts)[number]>("rect.bar")
+        .data(counts)
+        .join("rect")
+        .attr("class", "bar");
       // The bars grow when the step is reached (from 0 when tweened; at once otherwise).
       if (!visible) bars.attr("y", cy(0)).attr("height", 0);
       tween(bars, visible ? ms : 0, {
@@ -195,7 +247,9 @@ export const anIssue: SlideSpec = {
         .attr("x", 8)
         .attr("y", 140)
         .text(`interpolations per point of the curve, for 2 to ${MAX_POINTS} control points: now ${n + 1}`);
-      chartFrame.describe(`A bar chart: de Casteljau's interpolations per point grow as n(n+1)/2, from 1 for 2 control points to ${counts[counts.length - 1]!.cost} for ${MAX_POINTS}; this curve has ${n + 1}.`);
+      chartFrame.describe(
+        `A bar chart: de Casteljau's interpolations per point grow as n(n+1)/2, from 1 for 2 control points to ${counts[counts.length - 1]!.cost} for ${MAX_POINTS}; this curve has ${n + 1}.`,
+      );
     }
 
     /** What moving one point changed: the old curve as a ghost, and how much of the curve moved. */
@@ -211,11 +265,15 @@ export const anIssue: SlideSpec = {
       const a = evaluateMany(bezierSpline(base), ts);
       const b = evaluateMany(bezierSpline(visible), ts);
       let changed = 0;
-      for (let i = 0; i <= SAMPLES; i++) if (Math.hypot(a[2 * i]! - b[2 * i]!, a[2 * i + 1]! - b[2 * i + 1]!) > 1e-12) changed++;
+      for (let i = 0; i <= SAMPLES; i++)
+        if (Math.hypot(a[2 * i]! - b[2 * i]!, a[2 * i + 1]! - b[2 * i + 1]!) > 1e-12) changed++;
       // Where the moved point's basis function is positive, the point pulls on the curve.
       const spline = bezierSpline(visible);
       const reach = ts.filter((t) => basis(spline.knots, spline.degree, t)[which]! > 0).length;
-      ghost.attr("d", ts.map((_, i) => `${i === 0 ? "M" : "L"}${r2(f.x(a[2 * i]!))},${r2(f.y(a[2 * i + 1]!))}`).join(""));
+      ghost.attr(
+        "d",
+        ts.map((_, i) => `${i === 0 ? "M" : "L"}${r2(f.x(a[2 * i]!))},${r2(f.y(a[2 * i + 1]!))}`).join(""),
+      );
       pull.replaceChildren(
         changed === 0
           ? "Drag any control point: the dashed curve will keep where the curve was."
@@ -230,7 +288,10 @@ export const anIssue: SlideSpec = {
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      state: () => ({ ...(encodePoints(points) === encodePoints(DEFAULT) ? {} : { p: encodePoints(points) }), ...(touched ? { moved: "1" } : {}) }),
+      state: () => ({
+        ...(encodePoints(points) === encodePoints(DEFAULT) ? {} : { p: encodePoints(points) }),
+        ...(touched ? { moved: "1" } : {}),
+      }),
       restore(params) {
         // moved=1: the reader has moved a point, so the last step no longer shows the demonstration's move.
         const p = params.get("p");

@@ -38,16 +38,26 @@ export const piecewisePolynomials: SlideSpec = {
       },
       onEnd: () => ctx.stateChanged(),
     });
-    toolbar(figure, [["Reset", () => ((values = [...PIECEWISE_VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"]]);
+    toolbar(figure, [
+      ["Reset", () => ((values = [...PIECEWISE_VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"],
+    ]);
 
     function draw(): void {
       const s = spline();
       fig.draw(s);
-      fig.frame.svg.classed("hide-breaks", step < 1).classed("hide-graph", step < 2).classed("hide-polygon", step < 2);
+      fig.frame.svg
+        .classed("hide-breaks", step < 1)
+        .classed("hide-graph", step < 2)
+        .classed("hide-polygon", step < 2);
       const alphas = distinctKnots(s.knots, s.degree);
       caption.textContent = `Here D = 3 and k = ${alphas.length}: α = (${alphas.join(", ")}), so ${alphas.length - 1} cubics p₁, …, p${"₀₁₂₃₄₅₆₇₈₉"[alphas.length - 1]}, each in its own colour. Drag the control values to change f.`;
       fig.frame.describe(
-        `The graph of a piece-wise cubic f on [${alphas[0]}, ${alphas[alphas.length - 1]}] with breakpoints ${alphas.join(", ")}: ${alphas.length - 1} pieces, each in its own colour${step < 2 ? " (shown from the next step)" : ""}; its ${values.length} control values can be dragged. ${breakpoints(s.knots, s.degree).map((b) => `At ${b.value} it is C${b.continuity}.`).join(" ")}`,
+        `The graph of a piece-wise cubic f on [${alphas[0]}, ${alphas[alphas.length - 1]}] with breakpoints ${alphas.join(", ")}: ${alphas.length - 1} pieces, each in its own colour${step < 2 ? " (shown from the next step)" : ""}; its ${values.length} control values can be dragged. ${breakpoints(
+          s.knots,
+          s.degree,
+        )
+          .map((b) => `At ${b.value} it is C${b.continuity}.`)
+          .join(" ")}`,
       );
     }
 
@@ -57,7 +67,11 @@ export const piecewisePolynomials: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      ...valuesLink(() => values, (v) => (values = v), PIECEWISE_VALUES),
+      ...valuesLink(
+        () => values,
+        (v) => (values = v),
+        PIECEWISE_VALUES,
+      ),
     };
   },
 };

@@ -33,20 +33,51 @@ export const piecewisePicture: SlideSpec = {
     text.append(table);
     const verdict = para(text, "", 4);
     verdict.classList.add("caption");
-    para(text, "Drag the control values of $f$: the values and slopes still meet at $\\alpha_2$, the second derivative does not.", 4);
+    para(
+      text,
+      "Drag the control values of $f$: the values and slopes still meet at $\\alpha_2$, the second derivative does not.",
+      4,
+    );
 
     let values = [...PIECEWISE_VALUES];
     const spline = (): Spline => ({ degree: 3, knots: PIECEWISE_KNOTS, points: values.map((v) => [v]) });
     const margin = { top: 12, right: 16, bottom: 22, left: 40 };
     const panels = [
-      functionFigure(figure, { width: 700, height: 200, yDomain: [-0.5, 3.5], margin, onChange: (v) => ((values = v), draw()), onEnd: () => ctx.stateChanged() }),
-      functionFigure(figure, { width: 700, height: 150, yDomain: [-12, 12], margin, polygon: false, order: 1, yLabel: "f′", onChange: () => {} }),
-      functionFigure(figure, { width: 700, height: 150, yDomain: [-60, 60], margin, polygon: false, order: 2, yLabel: "f″", onChange: () => {} }),
+      functionFigure(figure, {
+        width: 700,
+        height: 200,
+        yDomain: [-0.5, 3.5],
+        margin,
+        onChange: (v) => ((values = v), draw()),
+        onEnd: () => ctx.stateChanged(),
+      }),
+      functionFigure(figure, {
+        width: 700,
+        height: 150,
+        yDomain: [-12, 12],
+        margin,
+        polygon: false,
+        order: 1,
+        yLabel: "f′",
+        onChange: () => {},
+      }),
+      functionFigure(figure, {
+        width: 700,
+        height: 150,
+        yDomain: [-60, 60],
+        margin,
+        polygon: false,
+        order: 2,
+        yLabel: "f″",
+        onChange: () => {},
+      }),
     ];
     panels.forEach((p, i) => {
       if (i > 0) p.frame.svg.attr("data-from", String(i + 1));
     });
-    toolbar(figure, [["Reset", () => ((values = [...PIECEWISE_VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"]]);
+    toolbar(figure, [
+      ["Reset", () => ((values = [...PIECEWISE_VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"],
+    ]);
 
     function draw(): void {
       const s = spline();
@@ -67,11 +98,18 @@ export const piecewisePicture: SlideSpec = {
           return `<tr data-order="${order}"><th scope="row">${ORDERS[order]}</th><td>${fixed(left)}</td><td>${fixed(right)}</td><td>${same ? "equal" : `jumps by ${fixed(right - left)}`}</td></tr>`;
         })
         .join("")}</tbody>`;
-      const highest = limits.filter((l) => Math.abs(l.left - l.right) <= 1e-9 * Math.max(1, Math.abs(l.left))).length - 1;
+      const highest =
+        limits.filter((l) => Math.abs(l.left - l.right) <= 1e-9 * Math.max(1, Math.abs(l.left))).length - 1;
       verdict.textContent = `So f is C${["⁰", "¹", "²"][highest]} at α₂ and no more: its knot appears ${at.multiplicity} times (defect ${at.defect}), leaving C${sup(at.continuity)}.`;
-      panels[0]!.frame.describe(`The graph of f, a piece-wise cubic on [0, 3] with breakpoints 1 and 2; ${values.length} control values can be dragged.`);
-      panels[1]!.frame.describe(`The graph of f′: at α₂ = 1 it ${Math.abs(limits[1]!.left - limits[1]!.right) < 1e-9 ? "has no jump" : "jumps"}.`);
-      panels[2]!.frame.describe(`The graph of f″: at α₂ = 1 it jumps from ${limits[2]!.left.toFixed(2)} to ${limits[2]!.right.toFixed(2)}.`);
+      panels[0]!.frame.describe(
+        `The graph of f, a piece-wise cubic on [0, 3] with breakpoints 1 and 2; ${values.length} control values can be dragged.`,
+      );
+      panels[1]!.frame.describe(
+        `The graph of f′: at α₂ = 1 it ${Math.abs(limits[1]!.left - limits[1]!.right) < 1e-9 ? "has no jump" : "jumps"}.`,
+      );
+      panels[2]!.frame.describe(
+        `The graph of f″: at α₂ = 1 it jumps from ${limits[2]!.left.toFixed(2)} to ${limits[2]!.right.toFixed(2)}.`,
+      );
     }
 
     return {
@@ -79,7 +117,11 @@ export const piecewisePicture: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      ...valuesLink(() => values, (v) => (values = v), PIECEWISE_VALUES),
+      ...valuesLink(
+        () => values,
+        (v) => (values = v),
+        PIECEWISE_VALUES,
+      ),
     };
   },
 };

@@ -17,8 +17,14 @@ export const freeDimensions: SlideSpec = {
   build(root, ctx) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
-    para(text, "Thus if $p_1$ is known and the defect at $\\alpha_2$ is $d_2$, then exactly $d_2$ more conditions are needed to define $p_2$ completely.");
-    para(text, "Carrying on like this, we see that, roughly speaking, the degrees of freedom of a piece-wise polynomial function $f$ are");
+    para(
+      text,
+      "Thus if $p_1$ is known and the defect at $\\alpha_2$ is $d_2$, then exactly $d_2$ more conditions are needed to define $p_2$ completely.",
+    );
+    para(
+      text,
+      "Carrying on like this, we see that, roughly speaking, the degrees of freedom of a piece-wise polynomial function $f$ are",
+    );
     para(text, "$D + 1 + d_2 + d_3 + \\ldots + d_{k-1}$", 0, "div").classList.add("display-math");
     const sum = para(text, "", 3);
     sum.classList.add("count-sum");
@@ -40,8 +46,18 @@ export const freeDimensions: SlideSpec = {
       },
     });
     figure.append(editor.element);
-    toolbar(editor.element.querySelector<HTMLElement>(".knot-examples")!, [["Reset", () => editor.set(DEFAULT.knots, DEFAULT.degree)]]).classList.add("inline-tools");
-    const f = frame(figure, { width: 620, height: 330, x: [0, 4], y: [0, 1], label: "", layers: ["axis", "boxes"], margin: { top: 10, right: 30, bottom: 10, left: 30 } });
+    toolbar(editor.element.querySelector<HTMLElement>(".knot-examples")!, [
+      ["Reset", () => editor.set(DEFAULT.knots, DEFAULT.degree)],
+    ]).classList.add("inline-tools");
+    const f = frame(figure, {
+      width: 620,
+      height: 330,
+      x: [0, 4],
+      y: [0, 1],
+      label: "",
+      layers: ["axis", "boxes"],
+      margin: { top: 10, right: 30, bottom: 10, left: 30 },
+    });
     const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: 70, defects: true });
     f.layer("axis").classed("show-defects", true);
 
@@ -61,7 +77,8 @@ export const freeDimensions: SlideSpec = {
         total: count.running[i]!,
         shown: step >= 2 || (step >= 1 && i === 0),
       }));
-      const g = f.layer("boxes")
+      const g = f
+        .layer("boxes")
         .selectAll<SVGGElement, (typeof boxes)[number]>("g.piece-box")
         .data(boxes)
         .join((enter) => {
@@ -75,14 +92,37 @@ export const freeDimensions: SlideSpec = {
         .classed("shown", (b) => b.shown);
       // The pieces arrive one after another when the step is played; at once otherwise.
       tween(g, replay ? ctx.duration() : 0, { opacity: (b) => (b.shown ? 1 : 0) }, (b) => b.i * 450);
-      g.select("rect").attr("x", (b) => r2(b.x0 + 3)).attr("width", (b) => r2(Math.max(8, b.x1 - b.x0 - 6))).attr("y", 120).attr("height", 110).attr("rx", 8).attr("fill", (b) => pieceColour(b.i));
-      g.select("text.brings").attr("x", (b) => r2((b.x0 + b.x1) / 2)).attr("y", 172).attr("text-anchor", "middle").text((b) => `+${b.brings}`);
-      g.select("text.why").attr("x", (b) => r2((b.x0 + b.x1) / 2)).attr("y", 200).attr("text-anchor", "middle").text((b) => `p${sub(b.i + 1)}: ${b.why}`);
-      g.select("text.total").attr("x", (b) => r2((b.x0 + b.x1) / 2)).attr("y", 262).attr("text-anchor", "middle").text((b) => `= ${b.total}`);
+      g.select("rect")
+        .attr("x", (b) => r2(b.x0 + 3))
+        .attr("width", (b) => r2(Math.max(8, b.x1 - b.x0 - 6)))
+        .attr("y", 120)
+        .attr("height", 110)
+        .attr("rx", 8)
+        .attr("fill", (b) => pieceColour(b.i));
+      g.select("text.brings")
+        .attr("x", (b) => r2((b.x0 + b.x1) / 2))
+        .attr("y", 172)
+        .attr("text-anchor", "middle")
+        .text((b) => `+${b.brings}`);
+      g.select("text.why")
+        .attr("x", (b) => r2((b.x0 + b.x1) / 2))
+        .attr("y", 200)
+        .attr("text-anchor", "middle")
+        .text((b) => `p${sub(b.i + 1)}: ${b.why}`);
+      g.select("text.total")
+        .attr("x", (b) => r2((b.x0 + b.x1) / 2))
+        .attr("y", 262)
+        .attr("text-anchor", "middle")
+        .text((b) => `= ${b.total}`);
       const terms = [String(degree + 1), ...count.junctions.map((j) => String(j.defect))];
       sum.textContent = `Here: ${terms.join(" + ")} = ${count.dimension}, which is m − D + 1 = ${knots.length} − ${degree} + 1 = ${dimension(knots, degree)}.`;
       f.describe(
-        `The count for [${knots.join(", ")}], degree ${degree}: ${boxes.filter((b) => b.shown).map((b) => `p${b.i + 1} brings ${b.brings}, total ${b.total}`).join("; ") || "nothing counted yet"}.`,
+        `The count for [${knots.join(", ")}], degree ${degree}: ${
+          boxes
+            .filter((b) => b.shown)
+            .map((b) => `p${b.i + 1} brings ${b.brings}, total ${b.total}`)
+            .join("; ") || "nothing counted yet"
+        }.`,
       );
     }
 

@@ -20,17 +20,29 @@ const DEFAULT: KnotVectorValue = { knots: [0, 0, 0, 2, 4, 4, 4], degree: 3 };
 export const knotVector: SlideSpec = {
   title: "Knot Vector",
   pages: "8",
-  steps: ["No entry more than D times", "The ends: D times each", "Breakpoints and their defects", "The lecture's examples"],
+  steps: [
+    "No entry more than D times",
+    "The ends: D times each",
+    "Breakpoints and their defects",
+    "The lecture's examples",
+  ],
   build(root, ctx) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
-    para(text, "The data $D$, $(\\alpha_1, \\ldots, \\alpha_k)$ and the prescribed maximum defects $d_2, \\ldots, d_{k-1}$ are succinctly expressed as a knot vector $\\bar\\beta = [\\beta_1 \\le \\beta_2 \\le \\ldots \\le \\beta_m]$ such that:");
+    para(
+      text,
+      "The data $D$, $(\\alpha_1, \\ldots, \\alpha_k)$ and the prescribed maximum defects $d_2, \\ldots, d_{k-1}$ are succinctly expressed as a knot vector $\\bar\\beta = [\\beta_1 \\le \\beta_2 \\le \\ldots \\le \\beta_m]$ such that:",
+    );
     const rules = document.createElement("ul");
     rules.className = "rules";
     text.append(rules);
     para(rules, "No entry occurs more than $D$ times.", 1, "li");
     para(rules, "$\\beta_1 = \\beta_2 = \\ldots = \\beta_D$ and $\\beta_{m-D+1} = \\ldots = \\beta_m$.", 2, "li");
-    para(text, "$D$ is called the degree of the knot vector, $m$ its length. The multiplicity of a knot is the number of times it occurs. An interior knot of multiplicity $d$ is a breakpoint with defect $d$: there the pieces meet $C^{D-d}$.", 3);
+    para(
+      text,
+      "$D$ is called the degree of the knot vector, $m$ its length. The multiplicity of a knot is the number of times it occurs. An interior knot of multiplicity $d$ is a breakpoint with defect $d$: there the pieces meet $C^{D-d}$.",
+      3,
+    );
     const table = document.createElement("table");
     table.className = "examples-table";
     table.dataset.from = "4";
@@ -53,11 +65,21 @@ export const knotVector: SlideSpec = {
       },
     });
     figure.prepend(editor.element);
-    const tools = toolbar(editor.element.querySelector<HTMLElement>(".knot-examples")!, [["Reset", () => editor.set(DEFAULT.knots, DEFAULT.degree), "Back to the lecture's O"]]);
+    const tools = toolbar(editor.element.querySelector<HTMLElement>(".knot-examples")!, [
+      ["Reset", () => editor.set(DEFAULT.knots, DEFAULT.degree), "Back to the lecture's O"],
+    ]);
     tools.classList.add("inline-tools");
     const axisHolder = document.createElement("div");
     editor.element.after(axisHolder);
-    const f = frame(axisHolder, { width: 620, height: 150, x: [0, 4], y: [0, 1], label: "", layers: ["rule", "axis"], margin: { top: 10, right: 30, bottom: 10, left: 30 } });
+    const f = frame(axisHolder, {
+      width: 620,
+      height: 150,
+      x: [0, 4],
+      y: [0, 1],
+      label: "",
+      layers: ["rule", "axis"],
+      margin: { top: 10, right: 30, bottom: 10, left: 30 },
+    });
     const BASE = 92;
     const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: BASE, defects: true });
     const ruleLine = f.layer("rule").append("line").attr("class", "rule-line");
@@ -74,9 +96,21 @@ export const knotVector: SlideSpec = {
       axis.draw(knots, degree);
       // Rule 1: a line at height D over the stacks.
       const yD = BASE - 9 - (degree - 1) * 12 - 7;
-      ruleLine.attr("x1", 20).attr("x2", 600).attr("y1", yD).attr("y2", yD).classed("later", step < 1);
-      ruleLabel.attr("x", 598).attr("y", yD - 5).attr("text-anchor", "end").text(`at most D = ${degree}`).classed("later", step < 1);
-      f.layer("axis").selectAll<SVGGElement, { index: number; multiplicity: number }>("g.knot").classed("end-knot", (_r, i) => step >= 2 && (i === 0 || i === runs.length - 1));
+      ruleLine
+        .attr("x1", 20)
+        .attr("x2", 600)
+        .attr("y1", yD)
+        .attr("y2", yD)
+        .classed("later", step < 1);
+      ruleLabel
+        .attr("x", 598)
+        .attr("y", yD - 5)
+        .attr("text-anchor", "end")
+        .text(`at most D = ${degree}`)
+        .classed("later", step < 1);
+      f.layer("axis")
+        .selectAll<SVGGElement, { index: number; multiplicity: number }>("g.knot")
+        .classed("end-knot", (_r, i) => step >= 2 && (i === 0 || i === runs.length - 1));
       f.layer("axis").classed("show-defects", step >= 3);
       const bps = breakpoints(knots, degree);
       f.describe(
@@ -90,7 +124,9 @@ export const knotVector: SlideSpec = {
           "breakpoints",
           bps.length === 0
             ? "none inside: one polynomial piece"
-            : bps.map((b) => `${formatFraction(b.value)}: defect ${b.defect}, so ${tex(`C^{${b.continuity}}`)}`).join("; "),
+            : bps
+                .map((b) => `${formatFraction(b.value)}: defect ${b.defect}, so ${tex(`C^{${b.continuity}}`)}`)
+                .join("; "),
         ],
         ["control points", `m − D + 1 = ${knots.length} − ${degree} + 1 = ${dimension(knots, degree)}`],
       ]
@@ -104,7 +140,11 @@ export const knotVector: SlideSpec = {
         const verdict =
           problems.length > 0
             ? `<td colspan="2" class="refused">${problems.map((p) => p.message).join(" ")}</td>`
-            : `<td>${breakpoints(ex.knots, ex.degree).map((b) => `${formatFraction(b.value)} (d=${b.defect})`).join(", ") || "none"}</td><td>${dimension(ex.knots, ex.degree)}</td>`;
+            : `<td>${
+                breakpoints(ex.knots, ex.degree)
+                  .map((b) => `${formatFraction(b.value)} (d=${b.defect})`)
+                  .join(", ") || "none"
+              }</td><td>${dimension(ex.knots, ex.degree)}</td>`;
         return `<tr><th scope="row">${ex.name.replace(" (as printed)", "")}</th><td class="knots">[${ex.knots.join(",")}]</td><td>${ex.knots.length}</td>${verdict}</tr>`;
       });
       table.innerHTML = `<thead><tr><th scope="col"></th><th scope="col">knot vector</th><th scope="col">m</th><th scope="col">breakpoints</th><th scope="col">dim</th></tr></thead><tbody>${rows.join("")}</tbody>`;

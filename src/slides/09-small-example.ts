@@ -21,15 +21,27 @@ export function relationTex(r: Relation): string {
 export const smallExample: SlideSpec = {
   title: "Interpretation: A Small Example",
   pages: "9",
-  steps: ["Six unknowns", "Relation (i): the slopes agree at 1", "Relation (ii): the values agree at 1", "dim V = 6 − 2 = 4"],
+  steps: [
+    "Six unknowns",
+    "Relation (i): the slopes agree at 1",
+    "Relation (ii): the values agree at 1",
+    "dim V = 6 − 2 = 4",
+  ],
   build(root, ctx) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     const count = countDimension(KNOTS, DEGREE);
     const junction = count.junctions[0]!;
     const [value, slope] = [junction.relations[0]!, junction.relations[1]!];
-    para(text, "Let's look at $[0\\,0\\,1\\,2\\,2]$. $V([0\\,0\\,1\\,2\\,2])$ will denote the space of all piece-wise polynomial functions of degree 2 on $[0, 2]$ with defect 1 at 1.");
-    para(text, `Thus $V$ consists of two degree-2 polynomials $p_1 = a_0 + a_1 t + a_2 t^2$ and $p_2 = b_0 + b_1 t + b_2 t^2$: ${count.unknowns} variables.`, 1);
+    para(
+      text,
+      "Let's look at $[0\\,0\\,1\\,2\\,2]$. $V([0\\,0\\,1\\,2\\,2])$ will denote the space of all piece-wise polynomial functions of degree 2 on $[0, 2]$ with defect 1 at 1.",
+    );
+    para(
+      text,
+      `Thus $V$ consists of two degree-2 polynomials $p_1 = a_0 + a_1 t + a_2 t^2$ and $p_2 = b_0 + b_1 t + b_2 t^2$: ${count.unknowns} variables.`,
+      1,
+    );
     const rel = document.createElement("ol");
     rel.className = "relations";
     rel.setAttribute("type", "i");
@@ -41,7 +53,11 @@ export const smallExample: SlideSpec = {
     li2.dataset.from = "3";
     li2.innerHTML = `${tex("p_1(1) = p_2(1)")}, that is ${tex(relationTex(value))}`;
     rel.append(li1, li2);
-    para(text, `So there are ${count.unknowns} variables and ${count.relations} relations between them: the dimension of $V$ is ${count.unknowns} − ${count.relations} = ${count.dimension}.`, 4).classList.add("count-sum");
+    para(
+      text,
+      `So there are ${count.unknowns} variables and ${count.relations} relations between them: the dimension of $V$ is ${count.unknowns} − ${count.relations} = ${count.dimension}.`,
+      4,
+    ).classList.add("count-sum");
     const live = para(text, "", 1);
     live.classList.add("caption");
 
@@ -57,8 +73,13 @@ export const smallExample: SlideSpec = {
       },
       onEnd: () => ctx.stateChanged(),
     });
-    para(figure, `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics stay joined, with equal slope, at 1.`).classList.add("caption");
-    toolbar(figure, [["Reset", () => ((values = [...VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"]]);
+    para(
+      figure,
+      `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics stay joined, with equal slope, at 1.`,
+    ).classList.add("caption");
+    toolbar(figure, [
+      ["Reset", () => ((values = [...VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"],
+    ]);
 
     function draw(): void {
       const s = spline();
@@ -71,7 +92,9 @@ export const smallExample: SlideSpec = {
       live.innerHTML =
         `Now ${tex(`a = (${a.map(n).join(", ")})`)} and ${tex(`b = (${b.map(n).join(", ")})`)}: ` +
         `${tex(relationTex(slope))} reads ${n(lhs(slope, a))} = ${n(lhs(slope, b))}, and ${tex(relationTex(value))} reads ${n(lhs(value, a))} = ${n(lhs(value, b))}.`;
-      fig.frame.describe(`A function in V([0,0,1,2,2]): p1 = ${a.map(n).join(" + ")} t-powers on [0, 1], p2 = ${b.map(n).join(" + ")} on [1, 2]; values and slopes agree at 1. Its 4 control values can be dragged.`);
+      fig.frame.describe(
+        `A function in V([0,0,1,2,2]): p1 = ${a.map(n).join(" + ")} t-powers on [0, 1], p2 = ${b.map(n).join(" + ")} on [1, 2]; values and slopes agree at 1. Its 4 control values can be dragged.`,
+      );
     }
 
     return {
@@ -79,7 +102,11 @@ export const smallExample: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      ...valuesLink(() => values, (v) => (values = v), VALUES),
+      ...valuesLink(
+        () => values,
+        (v) => (values = v),
+        VALUES,
+      ),
     };
   },
 };

@@ -19,12 +19,23 @@ export const largerExample: SlideSpec = {
   build(root, ctx) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
-    para(text, "Start from $V(O)$, $O = [0,0,0,2,4,4,4]$, and a function in it. Insert knots one at a time; click the knot axis to insert one where you like.");
+    para(
+      text,
+      "Start from $V(O)$, $O = [0,0,0,2,4,4,4]$, and a function in it. Insert knots one at a time; click the knot axis to insert one where you like.",
+    );
     const table = document.createElement("table");
     table.className = "insert-table";
     text.append(table);
-    para(text, "Each insertion adds exactly one control point, and the function stays the same: the same function, now written in a space with one more dimension.", 1);
-    para(text, "Thus by an insertion of a knot, the dimension increases by exactly 1. It is easy to show now that $\\dim V(A) = \\mathrm{length}(A) - D + 1$.", 3);
+    para(
+      text,
+      "Each insertion adds exactly one control point, and the function stays the same: the same function, now written in a space with one more dimension.",
+      1,
+    );
+    para(
+      text,
+      "Thus by an insertion of a knot, the dimension increases by exactly 1. It is easy to show now that $\\dim V(A) = \\mathrm{length}(A) - D + 1$.",
+      3,
+    );
     const message = para(text, "", 0);
     message.classList.add("knot-message");
     message.setAttribute("role", "status");
@@ -46,10 +57,28 @@ export const largerExample: SlideSpec = {
       }
       return splines;
     };
-    const fig = functionFigure(figure, { width: 620, height: 320, yDomain: [-0.5, 3.5], readonly: true, onChange: () => {} });
+    const fig = functionFigure(figure, {
+      width: 620,
+      height: 320,
+      yDomain: [-0.5, 3.5],
+      readonly: true,
+      onChange: () => {},
+    });
     const ghost = fig.frame.layer("graph").insert("path", ":first-child").attr("class", "ghost-graph");
-    const axisFrame = frame(figure, { width: 620, height: 70, x: [0, 4], y: [0, 1], label: "The knot axis: click it to insert a knot", layers: ["axis"], margin: { top: 8, right: 16, bottom: 8, left: 40 } });
-    const axis = knotAxis(axisFrame.layer("axis"), { x: axisFrame.x, baseline: 44, onPick: (t) => insert(Math.round(t * 20) / 20) });
+    const axisFrame = frame(figure, {
+      width: 620,
+      height: 70,
+      x: [0, 4],
+      y: [0, 1],
+      label: "The knot axis: click it to insert a knot",
+      layers: ["axis"],
+      margin: { top: 8, right: 16, bottom: 8, left: 40 },
+    });
+    const axis = knotAxis(axisFrame.layer("axis"), {
+      x: axisFrame.x,
+      baseline: 44,
+      onPick: (t) => insert(Math.round(t * 20) / 20),
+    });
     axisFrame.svg.classed("pickable", true);
     const tools = toolbar(figure, [["Reset", () => ((mine = []), draw(), ctx.stateChanged()), "Back to O"]]);
     insertField(tools, (t) => insert(t));
@@ -79,7 +108,10 @@ export const largerExample: SlideSpec = {
       const after = evaluateMany(current, ts);
       let gap = 0;
       ts.forEach((_, i) => (gap = Math.max(gap, Math.abs(after[i]! - before[i]!))));
-      ghost.attr("d", ts.map((t, i) => `${i === 0 ? "M" : "L"}${r2(fig.frame.x(t))},${r2(fig.frame.y(before[i]!))}`).join(""));
+      ghost.attr(
+        "d",
+        ts.map((t, i) => `${i === 0 ? "M" : "L"}${r2(fig.frame.x(t))},${r2(fig.frame.y(before[i]!))}`).join(""),
+      );
       const rows = splines.map((s, i) => {
         const t = i === 0 ? "" : formatFraction(inserted()[i - 1]!);
         const skipped = i > 0 && s === splines[i - 1];
@@ -102,7 +134,8 @@ export const largerExample: SlideSpec = {
       restore(params) {
         const ins = params.get("ins");
         const ts = ins === null ? [] : ins.split(",").map(linkNumber);
-        if (ts.some((t) => t === null || t <= 0 || t >= 4)) return "The inserted knots in this link could not be read (numbers strictly between 0 and 4); the slide keeps its own.";
+        if (ts.some((t) => t === null || t <= 0 || t >= 4))
+          return "The inserted knots in this link could not be read (numbers strictly between 0 and 4); the slide keeps its own.";
         // Knots that cannot be inserted (already 3 times) are shown as left out, in the table.
         mine = ts as number[];
         return null;

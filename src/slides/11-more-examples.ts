@@ -39,21 +39,44 @@ export const moreExamples: SlideSpec = {
     const table = document.createElement("table");
     table.className = "examples-table more-examples";
     table.innerHTML = `<thead><tr><th scope="col"></th><th scope="col">knot vector</th><th scope="col">the space</th><th scope="col">dim</th></tr></thead><tbody>${examples
-      .map((e, i) => `<tr data-from="${i + 1}"><th scope="row">V(${e.name})</th><td class="knots">[${e.knots.join("")}]</td><td>${describeSpace(e.knots, e.degree)}</td><td>${dimension(e.knots, e.degree)}</td></tr>`)
+      .map(
+        (e, i) =>
+          `<tr data-from="${i + 1}"><th scope="row">V(${e.name})</th><td class="knots">[${e.knots.join("")}]</td><td>${describeSpace(e.knots, e.degree)}</td><td>${dimension(e.knots, e.degree)}</td></tr>`,
+      )
       .join("")}</tbody>`;
     figure.append(table);
     const [, O, A, B] = examples;
-    const plus = (small: KnotVectorValue, big: KnotVectorValue) => addedKnots(small.knots, big.knots)!.map(formatFraction).join(", ");
+    const plus = (small: KnotVectorValue, big: KnotVectorValue) =>
+      addedKnots(small.knots, big.knots)!.map(formatFraction).join(", ");
     chain.textContent = `V(O) ⊂ V(A) ⊂ V(B): A is O with the knot ${plus(O!, A!)} added, B is A with ${plus(A!, B!)} added, and the dimensions grow ${dimension(O!.knots, 3)}, ${dimension(A!.knots, 3)}, ${dimension(B!.knots, 3)}.`;
 
     // The chain drawn: O, A and B on three knot axes, each added knot marked.
-    const cf = frame(chainHolder, { width: 420, height: 262, x: [0, 4], y: [0, 1], label: "", layers: ["rows"], margin: { top: 10, right: 20, bottom: 10, left: 60 } });
+    const cf = frame(chainHolder, {
+      width: 420,
+      height: 262,
+      x: [0, 4],
+      y: [0, 1],
+      label: "",
+      layers: ["rows"],
+      margin: { top: 10, right: 20, bottom: 10, left: 60 },
+    });
     [O!, A!, B!].forEach((ex, i) => {
       const g = cf.layer("rows").append("g").attr("class", "chain-row");
       knotAxis(g, { x: cf.x, baseline: 56 + i * 90 }).draw(ex.knots, ex.degree);
-      g.append("text").attr("class", "chain-name").attr("x", 6).attr("y", 56 + i * 90 - 4).text(`V(${ex.name})`);
+      g.append("text")
+        .attr("class", "chain-name")
+        .attr("x", 6)
+        .attr("y", 56 + i * 90 - 4)
+        .text(`V(${ex.name})`);
       const added = i === 0 ? [] : addedKnots([O!, A!, B!][i - 1]!.knots, ex.knots)!;
-      g.selectAll("text.added").data(added).join("text").attr("class", "added").attr("text-anchor", "middle").attr("x", (k) => cf.x(k)).attr("y", 56 + i * 90 - 44).text((k) => `+${formatFraction(k)}`);
+      g.selectAll("text.added")
+        .data(added)
+        .join("text")
+        .attr("class", "added")
+        .attr("text-anchor", "middle")
+        .attr("x", (k) => cf.x(k))
+        .attr("y", 56 + i * 90 - 44)
+        .text((k) => `+${formatFraction(k)}`);
     });
     cf.describe(chain.textContent);
 

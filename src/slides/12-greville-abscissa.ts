@@ -35,7 +35,15 @@ export const grevilleAbscissa: SlideSpec = {
     caption.classList.add("caption");
     let n = 3;
     let step = 0;
-    const f = frame(figure, { width: 620, height: 360, x: [0, 1], y: [-0.08, 1.08], label: "", layers: ["axes", "basis", "marks"], margin: { top: 16, right: 20, bottom: 40, left: 40 } });
+    const f = frame(figure, {
+      width: 620,
+      height: 360,
+      x: [0, 1],
+      y: [-0.08, 1.08],
+      label: "",
+      layers: ["axes", "basis", "marks"],
+      margin: { top: 16, right: 20, bottom: 40, left: 40 },
+    });
     const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yTicks: [0, 0.5, 1], yLabel: "Bᵢⁿ" });
     const graph = basisGraph(f.layer("basis"), { x: f.x, y: f.y });
     input.addEventListener("input", () => {
@@ -54,7 +62,9 @@ export const grevilleAbscissa: SlideSpec = {
       graph.draw(knots, n);
       xiMarks(f.layer("marks"), f.x, f.y(0) + 2, step >= 1 ? xi : [], 0);
       caption.textContent = `The Greville abscissae of the Bézier knot vector [${knots.join(",")}] are {${xi.map(formatFraction).join(", ")}}: exactly i/n. Each Bernstein polynomial B${sub(0)}…B${sub(n)} peaks at its own ξᵢ.`;
-      f.describe(`The ${n + 1} Bernstein polynomials of degree ${n}${step >= 2 ? "" : " (from the next steps)"}, with the points ξᵢ = i/n = ${xi.map(formatFraction).join(", ")}.`);
+      f.describe(
+        `The ${n + 1} Bernstein polynomials of degree ${n}${step >= 2 ? "" : " (from the next steps)"}, with the points ξᵢ = i/n = ${xi.map(formatFraction).join(", ")}.`,
+      );
     }
 
     return {
@@ -63,7 +73,12 @@ export const grevilleAbscissa: SlideSpec = {
         reveal(root, k);
         draw();
       },
-      ...numberLink("n", () => n, (v) => (n = v), { initial: 3, min: 1, max: 6, whole: true, what: "degree n" }),
+      ...numberLink(
+        "n",
+        () => n,
+        (v) => (n = v),
+        { initial: 3, min: 1, max: 6, whole: true, what: "degree n" },
+      ),
     };
   },
 };

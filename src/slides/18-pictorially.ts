@@ -7,7 +7,13 @@ import { insertKnot, type Spline } from "../kernel/index.js";
 import { O, etaTex, qTex } from "./17-knot-insertion.js";
 import { columns, para, pointsLink, reveal } from "./layout.js";
 
-const POINTS: XY[] = [[0.5, 0.6], [1.6, 3.3], [4.0, 3.6], [6.3, 1.0], [7.5, 2.9]];
+const POINTS: XY[] = [
+  [0.5, 0.6],
+  [1.6, 3.3],
+  [4.0, 3.6],
+  [6.3, 1.0],
+  [7.5, 2.9],
+];
 
 export const pictorially: SlideSpec = {
   title: "Pictorially",
@@ -25,7 +31,11 @@ export const pictorially: SlideSpec = {
     let points = POINTS.map((p) => [...p] as XY);
     let step = 0;
     const spline = (): Spline => ({ degree: 3, knots: O, points });
-    const { frame: f, curve, polygon } = planeFigure(figure, {
+    const {
+      frame: f,
+      curve,
+      polygon,
+    } = planeFigure(figure, {
       width: 640,
       layers: ["insertion"],
       onMove(i, to) {
@@ -43,17 +53,23 @@ export const pictorially: SlideSpec = {
       // Only the points revealed so far: q3 at step 2, q4 at step 3, all at step 4.
       const shownUpTo = step >= 4 ? Infinity : step >= 3 ? 3 : step >= 2 ? 2 : -1;
       const after = ins.spline.points.map((q) => [q[0]!, q[1]!] as XY);
-      const weights = ins.weights.filter((w) => w.left === w.right ? step >= 4 : w.index <= shownUpTo);
+      const weights = ins.weights.filter((w) => (w.left === w.right ? step >= 4 : w.index <= shownUpTo));
       insertion.draw(step >= 2 ? { before: points, after: weights.map((w) => after[w.index]!), weights } : null, ms);
-      f.layer("insertion").select(".new-polygon").attr("visibility", step >= 4 ? "visible" : "hidden");
+      f.layer("insertion")
+        .select(".new-polygon")
+        .attr("visibility", step >= 4 ? "visible" : "hidden");
       const etas = etaTex(ins);
       const qs = qTex(ins);
       formulas.innerHTML = [
-        ...etas.map((e) => `<p data-from="1" class="${step >= 1 ? "" : "later"}">${tex(e.replace(/\\eta_\d+ = /, ""))}</p>`),
+        ...etas.map(
+          (e) => `<p data-from="1" class="${step >= 1 ? "" : "later"}">${tex(e.replace(/\\eta_\d+ = /, ""))}</p>`,
+        ),
         `<p class="${step >= 2 ? "" : "later"}">thus ${tex(qs[0]!)}</p>`,
         `<p class="${step >= 3 ? "" : "later"}">${tex(qs[1]!)}</p>`,
       ].join("");
-      f.describe(`O with its 5 control points in the plane; inserting 2 gives ${qs.map((q) => q.replace(/\\,|\\tfrac\{(\d+)\}\{(\d+)\}/g, (_m, a, b) => (a === undefined ? "" : `${a}/${b}`))).join(" and ")}.`);
+      f.describe(
+        `O with its 5 control points in the plane; inserting 2 gives ${qs.map((q) => q.replace(/\\,|\\tfrac\{(\d+)\}\{(\d+)\}/g, (_m, a, b) => (a === undefined ? "" : `${a}/${b}`))).join(" and ")}.`,
+      );
     }
 
     return {
@@ -62,7 +78,11 @@ export const pictorially: SlideSpec = {
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      ...pointsLink(() => points, (p) => (points = p), POINTS),
+      ...pointsLink(
+        () => points,
+        (p) => (points = p),
+        POINTS,
+      ),
     };
   },
 };

@@ -24,7 +24,13 @@ export const overGreville = (s: Spline): XY[] => {
 export const evaluation: SlideSpec = {
   title: "Evaluation",
   pages: "19",
-  steps: ["Compute Gr(A)", "Insert t: the first time", "Insert t: the second time", "Insert t: the third time", "Read f(t) off the polygon"],
+  steps: [
+    "Compute Gr(A)",
+    "Insert t: the first time",
+    "Insert t: the second time",
+    "Insert t: the third time",
+    "Read f(t) off the polygon",
+  ],
   build(root, ctx) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
@@ -33,7 +39,12 @@ export const evaluation: SlideSpec = {
     algo.className = "algorithm";
     text.append(algo);
     para(algo, "Compute $Gr(A)$ and store it.", 0, "li");
-    const li2 = para(algo, "Insert $t$ into $A$ $D$ times, or till the multiplicity of $t$ becomes $D$: each time add $t$, re-compute the Greville abscissae and interpolate to get the new control polygon.", 0, "li");
+    const li2 = para(
+      algo,
+      "Insert $t$ into $A$ $D$ times, or till the multiplicity of $t$ becomes $D$: each time add $t$, re-compute the Greville abscissae and interpolate to get the new control polygon.",
+      0,
+      "li",
+    );
     para(algo, "Now $t$ is a Greville abscissa. Read off the value at $t$ as $f(t)$.", 0, "li");
     const status = para(text, "");
     status.classList.add("eval-status");
@@ -44,7 +55,14 @@ export const evaluation: SlideSpec = {
     let t = T;
     let step = 0;
     const spline: Spline = { degree: 3, knots: EVAL_KNOTS, points: VALUES.map((v) => [v]) };
-    const fig = functionFigure(figure, { width: 640, height: 440, yDomain: [-0.5, 3.5], readonly: true, onChange: () => {}, layers: ["history", "insertion", "greville", "marker", "answer"] });
+    const fig = functionFigure(figure, {
+      width: 640,
+      height: 440,
+      yDomain: [-0.5, 3.5],
+      readonly: true,
+      onChange: () => {},
+      layers: ["history", "insertion", "greville", "marker", "answer"],
+    });
     const f = fig.frame;
     const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
     const marker = parameterMarker(f.layer("marker"), {
@@ -78,7 +96,16 @@ export const evaluation: SlideSpec = {
         .attr("opacity", (h) => 0.25 + (0.5 * (h.i + 1)) / Math.max(1, done))
         .attr("points", (h) => h.points.map((p) => `${r2(f.x(p[0]))},${r2(f.y(p[1]))}`).join(" "));
       const inserting = step >= 2 && step <= 4 && step - 1 <= needed ? run.steps[step - 2]! : null;
-      insertion.draw(inserting === null ? null : { before: overGreville(polygons[step - 2]!), after: overGreville(inserting.spline), weights: inserting.weights }, ms);
+      insertion.draw(
+        inserting === null
+          ? null
+          : {
+              before: overGreville(polygons[step - 2]!),
+              after: overGreville(inserting.spline),
+              weights: inserting.weights,
+            },
+        ms,
+      );
       fig.frame.svg.classed("hide-polygon", step >= 2 && step <= 4 && inserting !== null);
       // The Greville abscissae of the polygon on screen.
       const xi = step >= 1 ? greville(currentSpline.knots, spline.degree) : [];
@@ -101,7 +128,8 @@ export const evaluation: SlideSpec = {
       why.textContent = `t = ${formatFraction(t)} occurs ${m === 0 ? "nowhere" : times(m)} in A = [${EVAL_KNOTS.join(",")}], so it takes D − ${m} = ${needed} insertion${needed === 1 ? "" : "s"}${m === spline.degree ? ": t is already a Greville abscissa" : ""}.`;
       li2.classList.toggle("active", step >= 2 && step <= 4);
       if (step === 0) status.textContent = `A cubic on A; t = ${formatFraction(t)}.`;
-      else if (step === 1) status.textContent = `Gr(A) = {${greville(EVAL_KNOTS, spline.degree).map(formatFraction).join(", ")}}: ${polygons[0]!.points.length} control points.`;
+      else if (step === 1)
+        status.textContent = `Gr(A) = {${greville(EVAL_KNOTS, spline.degree).map(formatFraction).join(", ")}}: ${polygons[0]!.points.length} control points.`;
       else if (step <= 4) {
         const k = step - 1;
         status.textContent =
@@ -120,7 +148,12 @@ export const evaluation: SlideSpec = {
         reveal(root, k);
         draw(animate ? ctx.duration() : 0);
       },
-      ...numberLink("t", () => t, (v) => (t = v), { initial: T, min: 0, max: 4, what: "t" }),
+      ...numberLink(
+        "t",
+        () => t,
+        (v) => (t = v),
+        { initial: T, min: 0, max: 4, what: "t" },
+      ),
     };
   },
 };

@@ -9,13 +9,18 @@ import { columns, para, reveal } from "./layout.js";
 
 const KNOTS = [0, 0, 1, 2, 2];
 /** The unit polygons: evaluating them gives every control point's coefficient at once. */
-const UNIT: Spline = { degree: 2, knots: KNOTS, points: [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => (i === j ? 1 : 0))) };
+const UNIT: Spline = {
+  degree: 2,
+  knots: KNOTS,
+  points: [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => (i === j ? 1 : 0))),
+};
 
 /** a t + b as TeX, from two samples of a weight that is affine in t. */
 function affineTex(at1: number, at2: number, t1: number, t2: number): string {
   const a = (at2 - at1) / (t2 - t1);
   const b = at1 - a * t1;
-  const term = Math.abs(a) < 1e-12 ? "" : Math.abs(a - 1) < 1e-12 ? "t" : Math.abs(a + 1) < 1e-12 ? "-t" : `${fractionTex(a)}t`;
+  const term =
+    Math.abs(a) < 1e-12 ? "" : Math.abs(a - 1) < 1e-12 ? "t" : Math.abs(a + 1) < 1e-12 ? "-t" : `${fractionTex(a)}t`;
   if (Math.abs(b) < 1e-12) return term === "" ? "0" : term;
   if (term === "") return fractionTex(b);
   return `${term} ${b < 0 ? "-" : "+"} ${fractionTex(Math.abs(b))}`;
@@ -38,48 +43,121 @@ function weightForms(): { left: number; right: number; index: number; w: string 
 export const simpleGeneralCase: SlideSpec = {
   title: "A Simple general Case",
   pages: "21",
-  steps: ["The first insertion of t", "The second insertion of t", "f(t) in p₁, p₂, p₃", "The coefficients are the basis functions"],
+  steps: [
+    "The first insertion of t",
+    "The second insertion of t",
+    "f(t) in p₁, p₂, p₃",
+    "The coefficients are the basis functions",
+  ],
   build(root) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
-    para(text, "On $[0,0,1,2,2]$, take $t \\in [1, 2]$; the three control points that play a role there are called $p_1, p_2, p_3$ (the 2nd to 4th of four). Insert $t$ twice and follow the weights:");
+    para(
+      text,
+      "On $[0,0,1,2,2]$, take $t \\in [1, 2]$; the three control points that play a role there are called $p_1, p_2, p_3$ (the 2nd to 4th of four). Insert $t$ twice and follow the weights:",
+    );
     const steps = weightForms();
     const [first, second] = [steps[0]!, steps[1]!];
     const name = (i: number) => `p_${i}`;
     const d1 = para(text, "", 1, "div");
-    d1.innerHTML = first.map((w) => tex(`q_${w.index} = \\left(1 - (${w.w})\\right) ${name(w.left)} + (${w.w})\\, ${name(w.right)}`)).join("<br>");
+    d1.innerHTML = first
+      .map((w) => tex(`q_${w.index} = \\left(1 - (${w.w})\\right) ${name(w.left)} + (${w.w})\\, ${name(w.right)}`))
+      .join("<br>");
     d1.classList.add("formulas");
     const d2 = para(text, "", 2, "div");
-    d2.innerHTML = second.map((w) => tex(`f(t) = \\left(1 - (${w.w})\\right) q_${w.left} + (${w.w})\\, q_${w.right}`)).join("<br>");
+    d2.innerHTML = second
+      .map((w) => tex(`f(t) = \\left(1 - (${w.w})\\right) q_${w.left} + (${w.w})\\, q_${w.right}`))
+      .join("<br>");
     d2.classList.add("formulas");
     const d3 = para(text, "", 3, "div");
     d3.classList.add("formulas");
-    d3.innerHTML = tex("f(t) = p_1 \\frac{(2-t)^2}{2} + p_2 \\left[\\frac{(2-t)t}{2} + (2-t)(t-1)\\right] + p_3 (t-1)^2");
-    para(text, "Corrected: the lecture prints the coefficient of $p_2$ as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$. With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the kernel's insertions and basis functions agree on $(2-t)(t-1)$. The figure draws the printed coefficient dashed: it misses them.", 3).classList.add("correction");
+    d3.innerHTML = tex(
+      "f(t) = p_1 \\frac{(2-t)^2}{2} + p_2 \\left[\\frac{(2-t)t}{2} + (2-t)(t-1)\\right] + p_3 (t-1)^2",
+    );
+    para(
+      text,
+      "Corrected: the lecture prints the coefficient of $p_2$ as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$. With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the kernel's insertions and basis functions agree on $(2-t)(t-1)$. The figure draws the printed coefficient dashed: it misses them.",
+      3,
+    ).classList.add("correction");
     const check = para(text, "", 4);
     check.classList.add("caption");
 
     let step = 0;
-    const f = frame(figure, { width: 620, height: 400, x: [1, 2], y: [-0.05, 1.05], label: "", layers: ["axes", "basis", "coef", "printed"], margin: { top: 16, right: 20, bottom: 30, left: 40 } });
-    const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yTicks: [0, 0.5, 1], xTicks: [1, 1.25, 1.5, 1.75, 2], yLabel: "coefficient" });
-    para(figure, "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the kernel's basis functions f₁, f₂, f₃ (numbered from 0, as on Basis Functions). Dashed: the printed coefficient of p₂.").classList.add("caption");
+    const f = frame(figure, {
+      width: 620,
+      height: 400,
+      x: [1, 2],
+      y: [-0.05, 1.05],
+      label: "",
+      layers: ["axes", "basis", "coef", "printed"],
+      margin: { top: 16, right: 20, bottom: 30, left: 40 },
+    });
+    const ax = axes(f.layer("axes"), {
+      x: f.x,
+      y: f.y,
+      yTicks: [0, 0.5, 1],
+      xTicks: [1, 1.25, 1.5, 1.75, 2],
+      yLabel: "coefficient",
+    });
+    para(
+      figure,
+      "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the kernel's basis functions f₁, f₂, f₃ (numbered from 0, as on Basis Functions). Dashed: the printed coefficient of p₂.",
+    ).classList.add("caption");
 
     function draw(): void {
       ax.draw();
       const ts = Array.from({ length: 41 }, (_, i) => 1 + i / 40);
       const fromInsertion = ts.map((t) => evaluateByInsertion(UNIT, t).value);
       const fromBasis = ts.map((t) => basis(KNOTS, 2, t));
-      const lines = [1, 2, 3].map((i) => ({ i, d: ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(f.x(t))},${r2(f.y(fromBasis[k]![i]!))}`).join("") }));
-      f.layer("basis").selectAll<SVGPathElement, (typeof lines)[number]>("path").data(step >= 4 ? lines : []).join("path").attr("class", "basis").attr("stroke", (l) => pieceColour(l.i - 1)).attr("d", (l) => l.d);
-      const dots = step >= 3 ? [1, 2, 3].flatMap((i) => ts.filter((_, k) => k % 2 === 0).map((t, k) => ({ i, t, v: fromInsertion[2 * k]![i]! }))) : [];
-      f.layer("coef").selectAll<SVGCircleElement, (typeof dots)[number]>("circle").data(dots).join("circle").attr("r", 3.5).attr("fill", (d) => pieceColour(d.i - 1)).attr("cx", (d) => r2(f.x(d.t))).attr("cy", (d) => r2(f.y(d.v)));
-      const printed = step >= 4 ? [ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(f.x(t))},${r2(f.y(((2 - t) * t) / 2 + ((2 - t) * (t - 1)) / 2))}`).join("")] : [];
-      f.layer("printed").selectAll("path").data(printed).join("path").attr("class", "printed-coefficient").attr("d", (d) => d);
+      const lines = [1, 2, 3].map((i) => ({
+        i,
+        d: ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(f.x(t))},${r2(f.y(fromBasis[k]![i]!))}`).join(""),
+      }));
+      f.layer("basis")
+        .selectAll<SVGPathElement, (typeof lines)[number]>("path")
+        .data(step >= 4 ? lines : [])
+        .join("path")
+        .attr("class", "basis")
+        .attr("stroke", (l) => pieceColour(l.i - 1))
+        .attr("d", (l) => l.d);
+      const dots =
+        step >= 3
+          ? [1, 2, 3].flatMap((i) =>
+              ts.filter((_, k) => k % 2 === 0).map((t, k) => ({ i, t, v: fromInsertion[2 * k]![i]! })),
+            )
+          : [];
+      f.layer("coef")
+        .selectAll<SVGCircleElement, (typeof dots)[number]>("circle")
+        .data(dots)
+        .join("circle")
+        .attr("r", 3.5)
+        .attr("fill", (d) => pieceColour(d.i - 1))
+        .attr("cx", (d) => r2(f.x(d.t)))
+        .attr("cy", (d) => r2(f.y(d.v)));
+      const printed =
+        step >= 4
+          ? [
+              ts
+                .map(
+                  (t, k) =>
+                    `${k === 0 ? "M" : "L"}${r2(f.x(t))},${r2(f.y(((2 - t) * t) / 2 + ((2 - t) * (t - 1)) / 2))}`,
+                )
+                .join(""),
+            ]
+          : [];
+      f.layer("printed")
+        .selectAll("path")
+        .data(printed)
+        .join("path")
+        .attr("class", "printed-coefficient")
+        .attr("d", (d) => d);
       let gap = 0;
       fromInsertion.forEach((v, k) => v.forEach((x, i) => (gap = Math.max(gap, Math.abs(x - fromBasis[k]![i]!)))));
       const sumPrinted = (t: number) => (2 - t) ** 2 / 2 + ((2 - t) * t) / 2 + ((2 - t) * (t - 1)) / 2 + (t - 1) ** 2;
       check.textContent = `At 41 values of t in [1, 2] the coefficients from insertion and the basis functions differ by at most ${gap === 0 ? "0" : gap.toExponential(1)}. The printed coefficients sum to ${fixed(sumPrinted(1.5))} at t = 3/2.`;
-      f.describe(`The coefficients of p1, p2, p3 in f(t) for t in [1, 2]${step >= 3 ? ", from the insertions (dots)" : ""}${step >= 4 ? ", the kernel's basis functions (lines), which coincide with them, and the printed coefficient of p2 (dashed), which does not" : ""}.`);
+      f.describe(
+        `The coefficients of p1, p2, p3 in f(t) for t in [1, 2]${step >= 3 ? ", from the insertions (dots)" : ""}${step >= 4 ? ", the kernel's basis functions (lines), which coincide with them, and the printed coefficient of p2 (dashed), which does not" : ""}.`,
+      );
     }
 
     return {

@@ -8,7 +8,15 @@ import { basis, evaluate, evaluateMany, support, type Spline } from "../kernel/i
 import { EVAL_KNOTS } from "./19-evaluation.js";
 import { columns, links, numberLink, para, pointsLink, reveal } from "./layout.js";
 
-const POINTS: XY[] = [[0.4, 0.6], [1.0, 3.0], [2.6, 3.5], [3.8, 1.0], [5.2, 0.8], [6.2, 3.4], [7.6, 2.0]];
+const POINTS: XY[] = [
+  [0.4, 0.6],
+  [1.0, 3.0],
+  [2.6, 3.5],
+  [3.8, 1.0],
+  [5.2, 0.8],
+  [6.2, 3.4],
+  [7.6, 2.0],
+];
 
 /** The convex hull of a few points (monotone chain), counter-clockwise. */
 export function hull(points: readonly XY[]): XY[] {
@@ -38,8 +46,18 @@ export const properties: SlideSpec = {
     para(text, "From the evaluation procedure, certain properties are obvious:");
     const list = document.createElement("ul");
     text.append(list);
-    para(list, "The point $f(t)$ is a convex combination of the control points: in every stage of the de Boor algorithm the new points are convex combinations of earlier points. So $f(t)$ lies in the convex hull of the $D+1$ points that play a role (shaded). Drag $t$.", 1, "li");
-    para(list, "Locality: if $\\beta_i \\le t < \\beta_{i+1}$, only $\\xi_{i-D+1}, \\ldots, \\xi_{i+1}$ play a role, so $f(t)$ is determined by $p_{i-D+1}, \\ldots, p_{i+1}$ alone. Drag a control point: the part of the curve that moves is highlighted, and it is exactly that point's support.", 2, "li");
+    para(
+      list,
+      "The point $f(t)$ is a convex combination of the control points: in every stage of the de Boor algorithm the new points are convex combinations of earlier points. So $f(t)$ lies in the convex hull of the $D+1$ points that play a role (shaded). Drag $t$.",
+      1,
+      "li",
+    );
+    para(
+      list,
+      "Locality: if $\\beta_i \\le t < \\beta_{i+1}$, only $\\xi_{i-D+1}, \\ldots, \\xi_{i+1}$ play a role, so $f(t)$ is determined by $p_{i-D+1}, \\ldots, p_{i+1}$ alone. Drag a control point: the part of the curve that moves is highlighted, and it is exactly that point's support.",
+      2,
+      "li",
+    );
     const status = para(text, "");
     status.classList.add("caption");
     let t = 2.6;
@@ -60,7 +78,11 @@ export const properties: SlideSpec = {
     let moved: { index: number; before: XY[] } | null = null;
     let dragging = false;
     const spline = (): Spline => ({ degree: 3, knots: EVAL_KNOTS, points });
-    const { frame: f, curve, polygon } = planeFigure(figure, {
+    const {
+      frame: f,
+      curve,
+      polygon,
+    } = planeFigure(figure, {
       under: ["hull"],
       layers: ["moved"],
       over: ["point"],
@@ -84,12 +106,29 @@ export const properties: SlideSpec = {
       curve.draw(s);
       polygon.draw(points);
       const w = basis(EVAL_KNOTS, 3, t);
-      const active = w.map((v, i) => ({ v, i })).filter((a) => a.v > 0).map((a) => a.i);
+      const active = w
+        .map((v, i) => ({ v, i }))
+        .filter((a) => a.v > 0)
+        .map((a) => a.i);
       const value = evaluate(s, t);
       const h = step >= 1 ? hull(active.map((i) => points[i]!)) : [];
-      f.layer("hull").selectAll("polygon").data(step >= 1 ? [h] : []).join("polygon").attr("class", "hull").attr("points", (d) => d.map((p) => `${r2(f.x(p[0]))},${r2(f.y(p[1]))}`).join(" "));
-      f.layer("point").selectAll("circle").data(step >= 1 ? [value] : []).join("circle").attr("class", "value").attr("r", 7).attr("cx", (p) => r2(f.x(p[0]!))).attr("cy", (p) => r2(f.y(p[1]!)));
-      f.layer("polygon").selectAll<SVGCircleElement, XY>("circle.handle").classed("active-point", (_p, i) => step >= 1 && active.includes(i));
+      f.layer("hull")
+        .selectAll("polygon")
+        .data(step >= 1 ? [h] : [])
+        .join("polygon")
+        .attr("class", "hull")
+        .attr("points", (d) => d.map((p) => `${r2(f.x(p[0]))},${r2(f.y(p[1]))}`).join(" "));
+      f.layer("point")
+        .selectAll("circle")
+        .data(step >= 1 ? [value] : [])
+        .join("circle")
+        .attr("class", "value")
+        .attr("r", 7)
+        .attr("cx", (p) => r2(f.x(p[0]!)))
+        .attr("cy", (p) => r2(f.y(p[1]!)));
+      f.layer("polygon")
+        .selectAll<SVGCircleElement, XY>("circle.handle")
+        .classed("active-point", (_p, i) => step >= 1 && active.includes(i));
       // Locality: where the curve moved since the drag began, from the kernel, against the support.
       let movedText = "";
       if (step >= 2 && moved !== null) {
@@ -100,8 +139,18 @@ export const properties: SlideSpec = {
         const [lo, hi] = support(EVAL_KNOTS, 3, moved.index);
         const seg = ts.filter((x) => x >= lo && x <= hi);
         const part = evaluateMany(s, seg);
-        f.layer("moved").selectAll("path").data([seg]).join("path").attr("class", "moved-part").attr("d", (d) => d.map((_, i) => `${i === 0 ? "M" : "L"}${r2(f.x(part[2 * i]!))},${r2(f.y(part[2 * i + 1]!))}`).join(""));
-        movedText = changed.length === 0 ? "" : ` Moving p${moved.index + 1} changed the curve for t in [${formatFraction(changed[0]!)}, ${formatFraction(changed[changed.length - 1]!)}] (at 401 samples); its support is [${formatFraction(lo)}, ${formatFraction(hi)}].`;
+        f.layer("moved")
+          .selectAll("path")
+          .data([seg])
+          .join("path")
+          .attr("class", "moved-part")
+          .attr("d", (d) =>
+            d.map((_, i) => `${i === 0 ? "M" : "L"}${r2(f.x(part[2 * i]!))},${r2(f.y(part[2 * i + 1]!))}`).join(""),
+          );
+        movedText =
+          changed.length === 0
+            ? ""
+            : ` Moving p${moved.index + 1} changed the curve for t in [${formatFraction(changed[0]!)}, ${formatFraction(changed[changed.length - 1]!)}] (at 401 samples); its support is [${formatFraction(lo)}, ${formatFraction(hi)}].`;
       } else f.layer("moved").selectAll("path").remove();
       status.textContent = `At t = ${formatFraction(t)} the points p${active[0]! + 1} to p${active[active.length - 1]! + 1} play a role, with weights ${active.map((i) => w[i]!.toFixed(3)).join(", ")} (they sum to ${w.reduce((x, y) => x + y, 0).toFixed(3)}).${movedText}`;
       f.describe(`A cubic B-spline on [${EVAL_KNOTS.join(",")}] with 7 control points. ${status.textContent}`);
@@ -115,8 +164,17 @@ export const properties: SlideSpec = {
         draw();
       },
       ...links(
-        numberLink("t", () => t, (v) => (t = v), { initial: 2.6, min: 0, max: 4, what: "t" }),
-        pointsLink(() => points, (p) => (points = p), POINTS),
+        numberLink(
+          "t",
+          () => t,
+          (v) => (t = v),
+          { initial: 2.6, min: 0, max: 4, what: "t" },
+        ),
+        pointsLink(
+          () => points,
+          (p) => (points = p),
+          POINTS,
+        ),
       ),
     };
   },

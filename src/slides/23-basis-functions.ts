@@ -20,9 +20,17 @@ export const basisFunctions: SlideSpec = {
   build(root) {
     const { text, figure } = columns(root, "text");
     root.classList.add("dense");
-    para(text, "What then are the basis functions? Let $\\beta$ be a knot vector, say $[0\\,0\\,1\\,2\\,2]$, which we have seen needs 4 control points. The basis functions $f_i(t)$ for $i = 0, \\ldots, 3$ correspond to the control polygons");
-    para(text, "$\\{[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]\\}$", 0, "div").classList.add("display-math");
-    para(text, "Each is the function whose control polygon is 1 at one Greville abscissa and 0 at the others. Any member of $V$ is $\\sum_i p_i f_i$.");
+    para(
+      text,
+      "What then are the basis functions? Let $\\beta$ be a knot vector, say $[0\\,0\\,1\\,2\\,2]$, which we have seen needs 4 control points. The basis functions $f_i(t)$ for $i = 0, \\ldots, 3$ correspond to the control polygons",
+    );
+    para(text, "$\\{[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]\\}$", 0, "div").classList.add(
+      "display-math",
+    );
+    para(
+      text,
+      "Each is the function whose control polygon is 1 at one Greville abscissa and 0 at the others. Any member of $V$ is $\\sum_i p_i f_i$.",
+    );
     const grid = document.createElement("div");
     grid.className = "basis-grid";
     figure.append(grid);
@@ -30,7 +38,15 @@ export const basisFunctions: SlideSpec = {
       const cell = document.createElement("div");
       cell.dataset.from = String(i + 1);
       grid.append(cell);
-      const fig = functionFigure(cell, { width: 300, height: 190, yDomain: [-0.1, 1.1], readonly: true, onChange: () => {}, yLabel: `f${sub(i)}`, margin: { top: 12, right: 10, bottom: 22, left: 30 } });
+      const fig = functionFigure(cell, {
+        width: 300,
+        height: 190,
+        yDomain: [-0.1, 1.1],
+        readonly: true,
+        onChange: () => {},
+        yLabel: `f${sub(i)}`,
+        margin: { top: 12, right: 10, bottom: 22, left: 30 },
+      });
       return { i, fig };
     });
     return {
@@ -40,7 +56,9 @@ export const basisFunctions: SlideSpec = {
           const unit: Spline = { degree: 2, knots: SMALL, points: [0, 1, 2, 3].map((j) => [j === i ? 1 : 0]) };
           fig.draw(unit);
           fig.frame.svg.selectAll<SVGPathElement, unknown>("path.piece").attr("stroke", pieceColour(i));
-          fig.frame.describe(`The basis function f${i} of [0,0,1,2,2]: the function of the control polygon with 1 in place ${i + 1}; its peak is ${Math.max(...Array.from({ length: 21 }, (_, s) => basis(SMALL, 2, s / 10)[i]!)).toFixed(2)}.`);
+          fig.frame.describe(
+            `The basis function f${i} of [0,0,1,2,2]: the function of the control polygon with 1 in place ${i + 1}; its peak is ${Math.max(...Array.from({ length: 21 }, (_, s) => basis(SMALL, 2, s / 10)[i]!)).toFixed(2)}.`,
+          );
         }
       },
     };
@@ -57,15 +75,24 @@ export const basisFunctionsAny: SlideSpec = {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(text, "The same for any knot vector: type one, and the kernel draws all its $m - D + 1$ basis functions.");
-    para(text, "They are non-negative, and their sum (dashed) is 1 everywhere: a partition of unity. That is why $f(t)$ is a convex combination of the control points.", 1);
-    para(text, "Point at a basis function to see its support: where it is not zero, the only place its control point acts.").classList.add("caption");
+    para(
+      text,
+      "They are non-negative, and their sum (dashed) is 1 everywhere: a partition of unity. That is why $f(t)$ is a convex combination of the control points.",
+      1,
+    );
+    para(
+      text,
+      "Point at a basis function to see its support: where it is not zero, the only place its control point acts.",
+    ).classList.add("caption");
     const info = para(text, "");
     info.classList.add("caption");
     let value: KnotVectorValue = DEFAULT;
     let step = 0;
     const editor = knotEditor({
       initial: DEFAULT,
-      examples: EXAMPLES.filter((e) => e.name !== "D (as printed)").concat([{ name: "[0,0,1,2,2]", knots: SMALL, degree: 2 }]),
+      examples: EXAMPLES.filter((e) => e.name !== "D (as printed)").concat([
+        { name: "[0,0,1,2,2]", knots: SMALL, degree: 2 },
+      ]),
       onChange(v) {
         value = v;
         draw();
@@ -73,15 +100,34 @@ export const basisFunctionsAny: SlideSpec = {
       },
     });
     figure.append(editor.element);
-    const f = frame(figure, { width: 620, height: 330, x: [0, 4], y: [-0.05, 1.1], label: "", layers: ["axes", "support", "basis"], margin: { top: 14, right: 16, bottom: 26, left: 36 } });
+    const f = frame(figure, {
+      width: 620,
+      height: 330,
+      x: [0, 4],
+      y: [-0.05, 1.1],
+      label: "",
+      layers: ["axes", "support", "basis"],
+      margin: { top: 14, right: 16, bottom: 26, left: 36 },
+    });
     const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yTicks: [0, 0.5, 1], yLabel: "fᵢ" });
     const graph = basisGraph(f.layer("basis"), { x: f.x, y: f.y, sum: true, onFocus: (i) => focus(i) });
 
     function focus(i: number | null): void {
       graph.highlight(i);
       const band = i === null ? [] : [support(value.knots, value.degree, i)];
-      f.layer("support").selectAll("rect").data(band).join("rect").attr("class", "support-band").attr("x", (d) => f.x(d[0])).attr("width", (d) => f.x(d[1]) - f.x(d[0])).attr("y", f.y(1.1)).attr("height", f.y(-0.05) - f.y(1.1));
-      info.textContent = i === null ? "" : `f${sub(i)} is positive on (${formatFraction(band[0]![0])}, ${formatFraction(band[0]![1])}) and zero elsewhere.`;
+      f.layer("support")
+        .selectAll("rect")
+        .data(band)
+        .join("rect")
+        .attr("class", "support-band")
+        .attr("x", (d) => f.x(d[0]))
+        .attr("width", (d) => f.x(d[1]) - f.x(d[0]))
+        .attr("y", f.y(1.1))
+        .attr("height", f.y(-0.05) - f.y(1.1));
+      info.textContent =
+        i === null
+          ? ""
+          : `f${sub(i)} is positive on (${formatFraction(band[0]![0])}, ${formatFraction(band[0]![1])}) and zero elsewhere.`;
     }
 
     function draw(): void {
@@ -89,9 +135,13 @@ export const basisFunctionsAny: SlideSpec = {
       f.x.domain([knots[0]!, knots[knots.length - 1]!]);
       ax.draw();
       const { values } = graph.draw(knots, degree);
-      f.layer("basis").select(".basis-sum").attr("visibility", step >= 1 ? "visible" : "hidden");
+      f.layer("basis")
+        .select(".basis-sum")
+        .attr("visibility", step >= 1 ? "visible" : "hidden");
       const worst = Math.max(...values.map((v) => Math.abs(v.reduce((s, x) => s + x, 0) - 1)));
-      f.describe(`The ${dimension(knots, degree)} basis functions of [${knots.join(", ")}], degree ${degree}; their sum differs from 1 by at most ${worst.toExponential(1)}.`);
+      f.describe(
+        `The ${dimension(knots, degree)} basis functions of [${knots.join(", ")}], degree ${degree}; their sum differs from 1 by at most ${worst.toExponential(1)}.`,
+      );
     }
 
     return {

@@ -37,10 +37,24 @@ function decouplingSlide(title: string, pages: string, stage: Stage, steps: stri
         ctx.stateChanged();
       });
       figure.append(editor.element);
-      const f = frame(figure, { width: 620, height: 400, x: [0, 8], y: [0, 4], label: "", layers: ["curve", "pieces", "insertion", "polygon"], margin: { top: 12, right: 12, bottom: 12, left: 12 } });
+      const f = frame(figure, {
+        width: 620,
+        height: 400,
+        x: [0, 8],
+        y: [0, 4],
+        label: "",
+        layers: ["curve", "pieces", "insertion", "polygon"],
+        margin: { top: 12, right: 12, bottom: 12, left: 12 },
+      });
       const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 50 });
       const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y, labels: false });
-      const polygon = controlPolygon(f.layer("polygon"), { x: f.x, y: f.y, readonly: true, onMove: () => {}, label: () => "" });
+      const polygon = controlPolygon(f.layer("polygon"), {
+        x: f.x,
+        y: f.y,
+        readonly: true,
+        onMove: () => {},
+        label: () => "",
+      });
 
       function draw(ms: number): void {
         const spline = splineFor(value);
@@ -72,7 +86,8 @@ function decouplingSlide(title: string, pages: string, stage: Stage, steps: stri
             insertion.draw({ before: xy(before), after: xy(current.spline), weights: current.weights }, ms);
           }
           polygon.draw(current === null && step < 5 ? xy(shown) : []);
-          if (step >= 5) pieces = run.segments.map((s, i) => ({ points: s.points.map((p) => [p[0]!, p[1]!] as XY), i }));
+          if (step >= 5)
+            pieces = run.segments.map((s, i) => ({ points: s.points.map((p) => [p[0]!, p[1]!] as XY), i }));
           status.textContent =
             step === 0
               ? `${total} insertion${total === 1 ? "" : "s"} to make: one per step.`
@@ -81,26 +96,41 @@ function decouplingSlide(title: string, pages: string, stage: Stage, steps: stri
                   ? `Insertion ${step} of ${total}: ${formatFraction(run.steps[step - 1]!.t)} now occurs ${run.steps[step - 1]!.multiplicityAfter} times; ${shown.points.length} control points.`
                   : `No insertion ${step}: all ${total} are made.`
                 : step === 4
-                  ? total > 3 ? `The remaining ${total - 3} insertions at once: ${shown.points.length} control points.` : `Nothing remains: all ${total} insertions are made.`
+                  ? total > 3
+                    ? `The remaining ${total - 3} insertions at once: ${shown.points.length} control points.`
+                    : `Nothing remains: all ${total} insertions are made.`
                   : `Every interior knot has multiplicity ${D}: the polygon falls apart into ${run.segments.length} Bézier polygons of ${D + 1} points each.`;
           detail.textContent = `Knot vector now [${shown.knots.map(formatFraction).join(", ")}].`;
         } else {
           // The pieces, each in its colour; from step 2 pulled apart around the middle.
           const spread = step >= 2 ? 0.45 : 0;
           const mid = (run.segments.length - 1) / 2;
-          pieces = run.segments.map((s, i) => ({ points: s.points.map((p) => [p[0]! + (i - mid) * spread, p[1]!] as XY), i }));
+          pieces = run.segments.map((s, i) => ({
+            points: s.points.map((p) => [p[0]! + (i - mid) * spread, p[1]!] as XY),
+            i,
+          }));
           polygon.draw([]);
           f.layer("curve").classed("later", step >= 2);
           const worst = checkPieces(spline);
-          status.textContent = step === 0 ? "The decoupled polygon." : `${run.segments.length} Bézier pieces of degree ${D}, on ${run.segments.map((s) => `[${formatFraction(s.interval[0])}, ${formatFraction(s.interval[1])}]`).join(", ")}.`;
-          detail.textContent = step >= 3 ? `Each piece, drawn by de Casteljau on its own ${D + 1} points, is the B-spline on its interval: they differ by at most ${worst === 0 ? "0" : worst.toExponential(1)} at 21 points per piece.` : "";
+          status.textContent =
+            step === 0
+              ? "The decoupled polygon."
+              : `${run.segments.length} Bézier pieces of degree ${D}, on ${run.segments.map((s) => `[${formatFraction(s.interval[0])}, ${formatFraction(s.interval[1])}]`).join(", ")}.`;
+          detail.textContent =
+            step >= 3
+              ? `Each piece, drawn by de Casteljau on its own ${D + 1} points, is the B-spline on its interval: they differ by at most ${worst === 0 ? "0" : worst.toExponential(1)} at 21 points per piece.`
+              : "";
         }
-        const g = f.layer("pieces").selectAll<SVGGElement, (typeof pieces)[number]>("g.bezier-piece").data(pieces).join((e) => {
-          const gg = e.append("g").attr("class", "bezier-piece");
-          gg.append("polyline");
-          gg.append("path").attr("class", "piece-curve");
-          return gg;
-        });
+        const g = f
+          .layer("pieces")
+          .selectAll<SVGGElement, (typeof pieces)[number]>("g.bezier-piece")
+          .data(pieces)
+          .join((e) => {
+            const gg = e.append("g").attr("class", "bezier-piece");
+            gg.append("polyline");
+            gg.append("path").attr("class", "piece-curve");
+            return gg;
+          });
         g.attr("stroke", (p) => pieceColour(p.i)).attr("color", (p) => pieceColour(p.i));
         g.select("polyline").attr("points", (p) => p.points.map((q) => `${r2(f.x(q[0]))},${r2(f.y(q[1]))}`).join(" "));
         g.select("path.piece-curve").attr("d", (p) => {
@@ -112,8 +142,15 @@ function decouplingSlide(title: string, pages: string, stage: Stage, steps: stri
             })
             .join("");
         });
-        g.selectAll<SVGCircleElement, XY>("circle").data((p) => p.points).join("circle").attr("r", 5).attr("cx", (q) => r2(f.x(q[0]))).attr("cy", (q) => r2(f.y(q[1])));
-        f.describe(`${title}: the B-spline on [${value.knots.join(", ")}], degree ${D}. ${status.textContent} ${detail.textContent}`);
+        g.selectAll<SVGCircleElement, XY>("circle")
+          .data((p) => p.points)
+          .join("circle")
+          .attr("r", 5)
+          .attr("cx", (q) => r2(f.x(q[0])))
+          .attr("cy", (q) => r2(f.y(q[1])));
+        f.describe(
+          `${title}: the B-spline on [${value.knots.join(", ")}], degree ${D}. ${status.textContent} ${detail.textContent}`,
+        );
       }
 
       return {
@@ -141,4 +178,8 @@ export const decouplingInsertions = decouplingSlide("Decoupling: the insertions"
   "Every remaining insertion",
   "The polygon falls apart",
 ]);
-export const decouplingPieces = decouplingSlide("Decoupling: the Bézier pieces", "27", "pieces", ["The pieces", "Pull them apart", "Each is a Bézier curve"]);
+export const decouplingPieces = decouplingSlide("Decoupling: the Bézier pieces", "27", "pieces", [
+  "The pieces",
+  "Pull them apart",
+  "Each is a Bézier curve",
+]);

@@ -8,9 +8,15 @@ export const wrapUp: SlideSpec = {
   steps: [],
   build(root, ctx) {
     root.classList.add("wrap-up");
-    para(root, "This covers our discussion of splines. See my notes for much of the mathematics behind it. Things missing:");
+    para(
+      root,
+      "This covers our discussion of splines. See my notes for much of the mathematics behind it. Things missing:",
+    );
     const items: [string, string][] = [
-      ["End Conditions.", "Not in this deck. Every knot vector here has its ends repeated exactly D times, so the curve starts at its first control point and ends at its last."],
+      [
+        "End Conditions.",
+        "Not in this deck. Every knot vector here has its ends repeated exactly D times, so the curve starts at its first control point and ends at its last.",
+      ],
       [
         "Subdivision.",
         `Not as its own page, but its engine is here: inserting knots refines the polygon without changing the curve (<a href="${ctx.linkTo("The Knot Insertion")}">The Knot Insertion</a>), and inserting every knot D times cuts the curve into Bézier pieces (<a href="${ctx.linkTo("Decoupling: the insertions")}">Decoupling</a>).`,
@@ -25,7 +31,10 @@ export const wrapUp: SlideSpec = {
     list.className = "wrap-list";
     list.innerHTML = items.map(([what, where]) => `<li><strong>${what}</strong> ${where}</li>`).join("");
     root.append(list);
-    para(root, "Every figure of this deck is drawn by one small spline kernel; press O for the contents, or Home to start again.").classList.add("caption");
+    para(
+      root,
+      "Every figure of this deck is drawn by one small spline kernel; press O for the contents, or Home to start again.",
+    ).classList.add("caption");
     return { show() {} };
   },
 };

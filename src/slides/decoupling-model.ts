@@ -7,7 +7,10 @@ export const DECOUPLE_DEFAULT: KnotVectorValue = { knots: [0, 0, 0, 1, 2, 2, 4, 
 
 /** Control points for a knot vector: spread along the figure, up and down. */
 export function pointsFor(n: number): XY[] {
-  return Array.from({ length: n }, (_, i): XY => [0.5 + (7 * i) / Math.max(1, n - 1), i % 2 === 0 ? 0.9 + 0.25 * (i % 3) : 3.1 - 0.2 * (i % 3)]);
+  return Array.from({ length: n }, (_, i): XY => [
+    0.5 + (7 * i) / Math.max(1, n - 1),
+    i % 2 === 0 ? 0.9 + 0.25 * (i % 3) : 3.1 - 0.2 * (i % 3),
+  ]);
 }
 
 export function splineFor(v: KnotVectorValue): Spline {
@@ -16,7 +19,11 @@ export function splineFor(v: KnotVectorValue): Spline {
 
 /** How many more times each interior knot must be inserted to reach multiplicity D. */
 export function plan(v: KnotVectorValue): { value: number; has: number; more: number }[] {
-  return breakpoints(v.knots, v.degree).map((b) => ({ value: b.value, has: b.multiplicity, more: v.degree - b.multiplicity }));
+  return breakpoints(v.knots, v.degree).map((b) => ({
+    value: b.value,
+    has: b.multiplicity,
+    more: v.degree - b.multiplicity,
+  }));
 }
 
 /** Each Bezier piece checked against the spline: de Casteljau on its points against evaluateMany. */
@@ -38,5 +45,9 @@ export function checkPieces(spline: Spline): number {
 
 /** The knot editor these slides share the look of, with the lecture's examples. */
 export function decouplingEditor(onChange: (v: KnotVectorValue) => void) {
-  return knotEditor({ initial: DECOUPLE_DEFAULT, examples: EXAMPLES.filter((e) => e.name !== "D (as printed)"), onChange });
+  return knotEditor({
+    initial: DECOUPLE_DEFAULT,
+    examples: EXAMPLES.filter((e) => e.name !== "D (as printed)"),
+    onChange,
+  });
 }

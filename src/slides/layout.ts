@@ -4,7 +4,10 @@ import { prose } from "../figures/math.js";
 import type { SlideView } from "../deck/types.js";
 
 /** Two columns, text and figure; on an upright stage they stack. */
-export function columns(root: HTMLElement, ratio: "text" | "figure" | "even" = "even"): { text: HTMLElement; figure: HTMLElement } {
+export function columns(
+  root: HTMLElement,
+  ratio: "text" | "figure" | "even" = "even",
+): { text: HTMLElement; figure: HTMLElement } {
   const wrap = document.createElement("div");
   wrap.className = `columns columns-${ratio}`;
   const text = document.createElement("div");
@@ -78,21 +81,27 @@ export function linkNumber(text: string): number | null {
 export function decodeValues(text: string | null, count: number): number[] | null | undefined {
   if (text === null) return undefined;
   const values = text.split(",").map(linkNumber);
-  return values.length === count && values.every((v) => v !== null) ? (values as number[]) : null;
+  return values.length === count && values.every((v) => v !== null) ? values : null;
 }
 
 /** A slide's knot vector in its link: ?knots=0,0,0,2,4,4,4&degree=3, left out when it is the default. */
-export function knotVectorLink(editor: KnotEditor, defaults: KnotVectorValue): Required<Pick<SlideView, "state" | "restore">> {
+export function knotVectorLink(
+  editor: KnotEditor,
+  defaults: KnotVectorValue,
+): Required<Pick<SlideView, "state" | "restore">> {
   return {
     state() {
       const v = editor.value();
-      return v.knots.join(",") === defaults.knots.join(",") && v.degree === defaults.degree ? {} : { knots: v.knots.join(","), degree: String(v.degree) };
+      return v.knots.join(",") === defaults.knots.join(",") && v.degree === defaults.degree
+        ? {}
+        : { knots: v.knots.join(","), degree: String(v.degree) };
     },
     restore(params) {
       const knots = params.get("knots");
       if (knots === null) {
         const v = editor.value();
-        if (v.knots.join(",") !== defaults.knots.join(",") || v.degree !== defaults.degree) editor.set(defaults.knots, defaults.degree);
+        if (v.knots.join(",") !== defaults.knots.join(",") || v.degree !== defaults.degree)
+          editor.set(defaults.knots, defaults.degree);
         return null;
       }
       const parsed = parseKnotText(knots);
@@ -107,7 +116,11 @@ export function knotVectorLink(editor: KnotEditor, defaults: KnotVectorValue): R
 }
 
 /** A slide's list of numbers (control values) in its link as ?v=..., left out when it is the default. */
-export function valuesLink(get: () => readonly number[], set: (v: number[]) => void, defaults: readonly number[]): Required<Pick<SlideView, "state" | "restore">> {
+export function valuesLink(
+  get: () => readonly number[],
+  set: (v: number[]) => void,
+  defaults: readonly number[],
+): Required<Pick<SlideView, "state" | "restore">> {
   return {
     state: () => (encodeValues(get()) === encodeValues(defaults) ? {} : { v: encodeValues(get()) }),
     restore(params) {
@@ -116,7 +129,8 @@ export function valuesLink(get: () => readonly number[], set: (v: number[]) => v
         set([...defaults]);
         return null;
       }
-      if (v === null) return `The control values in this link could not be read (${defaults.length} numbers); the slide shows its own.`;
+      if (v === null)
+        return `The control values in this link could not be read (${defaults.length} numbers); the slide shows its own.`;
       set(v);
       return null;
     },
@@ -124,7 +138,11 @@ export function valuesLink(get: () => readonly number[], set: (v: number[]) => v
 }
 
 /** A slide's plane control points in its link as ?p=x,y;x,y..., left out when they are the default. */
-export function pointsLink(get: () => readonly (readonly number[])[], set: (p: [number, number][]) => void, defaults: readonly (readonly number[])[]): Required<Pick<SlideView, "state" | "restore">> {
+export function pointsLink(
+  get: () => readonly (readonly number[])[],
+  set: (p: [number, number][]) => void,
+  defaults: readonly (readonly number[])[],
+): Required<Pick<SlideView, "state" | "restore">> {
   return {
     state: () => (encodePoints(get()) === encodePoints(defaults) ? {} : { p: encodePoints(get()) }),
     restore(params) {
@@ -134,7 +152,8 @@ export function pointsLink(get: () => readonly (readonly number[])[], set: (p: [
         return null;
       }
       const decoded = decodePoints(p, 2);
-      if (decoded === null || decoded.length !== defaults.length) return `The points in this link could not be read (${defaults.length} pairs x,y); the slide keeps what it shows.`;
+      if (decoded === null || decoded.length !== defaults.length)
+        return `The points in this link could not be read (${defaults.length} pairs x,y); the slide keeps what it shows.`;
       set(decoded as [number, number][]);
       return null;
     },
@@ -171,7 +190,7 @@ export function numberLink(
 /** Several links of one slide as one: their parameters together; the first problem is reported. */
 export function links(...parts: Link[]): Link {
   return {
-    state: () => Object.assign({}, ...parts.map((p) => p.state())),
+    state: () => Object.assign({}, ...parts.map((p) => p.state())) as Record<string, string>,
     restore(params) {
       const problems = parts.map((p) => p.restore(params)).filter((m): m is string => m !== null);
       return problems.length === 0 ? null : problems.join(" ");

@@ -22,15 +22,33 @@ describe("accessibility", () => {
     for (const [i, slide] of shape.entries()) {
       for (let step = 0; step <= slide.steps; step++) {
         await page.evaluate(([s, k]) => (location.hash = `#/${s}/${k}`), [i + 1, step]);
-        await page.waitForFunction(([s, k]) => document.querySelector(".deck")?.getAttribute("data-slide") === String(s) && document.querySelector(".deck")?.getAttribute("data-step") === String(k), [i + 1, step]);
+        await page.waitForFunction(
+          ([s, k]) =>
+            document.querySelector(".deck")?.getAttribute("data-slide") === String(s) &&
+            document.querySelector(".deck")?.getAttribute("data-step") === String(k),
+          [i + 1, step],
+        );
         const violations = await page.evaluate(async () => {
-          const axe = (window as unknown as { axe: { run(c: unknown, o: unknown): Promise<{ violations: Violation[] }> } }).axe;
+          const axe = (
+            window as unknown as { axe: { run(c: unknown, o: unknown): Promise<{ violations: Violation[] }> } }
+          ).axe;
           // The slide on screen and the deck's bar (hidden slides are out of reach of everyone).
-          const result = await axe.run({ include: [["section.slide:not([hidden])"], [".bar"]] }, { resultTypes: ["violations"] });
-          return result.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.map((n) => ({ target: n.target })) }));
+          const result = await axe.run(
+            { include: [["section.slide:not([hidden])"], [".bar"]] },
+            { resultTypes: ["violations"] },
+          );
+          return result.violations.map((v) => ({
+            id: v.id,
+            impact: v.impact,
+            help: v.help,
+            nodes: v.nodes.map((n) => ({ target: n.target })),
+          }));
         });
         for (const v of violations) {
-          if (v.impact === "serious" || v.impact === "critical") found.push(`slide ${i + 1} step ${step}: ${v.id} (${v.impact}) ${v.help}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`);
+          if (v.impact === "serious" || v.impact === "critical")
+            found.push(
+              `slide ${i + 1} step ${step}: ${v.id} (${v.impact}) ${v.help}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`,
+            );
         }
       }
     }
@@ -43,7 +61,9 @@ describe("accessibility", () => {
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => page.locator(".announcer").innerText()).toMatch(/^Slide 2 of \d+: An Issue$/);
     expect(await page.evaluate(() => document.activeElement?.textContent)).toBe("An Issue");
-    const labels = await page.locator("section.slide:not([hidden]) svg.figure").evaluateAll((svgs) => svgs.map((s) => s.getAttribute("aria-label") ?? ""));
+    const labels = await page
+      .locator("section.slide:not([hidden]) svg.figure")
+      .evaluateAll((svgs) => svgs.map((s) => s.getAttribute("aria-label") ?? ""));
     expect(labels.length).toBeGreaterThan(0);
     for (const label of labels) expect(label.length).toBeGreaterThan(20);
     // A step within the slide announces nothing new, even a few frames later.

@@ -33,11 +33,15 @@ describe("the knot-vector editor", () => {
     await text.fill("0, 0, 0, 1, 2, 2, 4, 4, 4");
     expect(await message.innerText()).toBe("");
     expect(await figure.getAttribute("aria-label")).toMatch(/length 9: .* 7 control points/);
-    expect(await page.locator("section.slide:not([hidden]) .meaning").innerText()).toMatch(/m − D \+ 1 = 9 − 3 \+ 1 = 7/);
+    expect(await page.locator("section.slide:not([hidden]) .meaning").innerText()).toMatch(
+      /m − D \+ 1 = 9 − 3 \+ 1 = 7/,
+    );
     expect(decodeURIComponent(page.url())).toMatch(new RegExp(`#/${KV}/3\\?knots=0,0,0,1,2,2,4,4,4&degree=3$`));
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
-    expect(await page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label")).toMatch(/length 9/);
+    expect(
+      await page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label"),
+    ).toMatch(/length 9/);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -45,18 +49,37 @@ describe("the knot-vector editor", () => {
   it("shows the checker's verdict on the lecture's printed example D", async () => {
     const { page } = await open(deckUrl(`index.html#/${KV}/4`));
     await page.locator("section.slide:not([hidden]) .knot-example", { hasText: "D (as printed)" }).click();
-    expect(await page.locator("section.slide:not([hidden]) .knot-message").innerText()).toMatch(/^The last knot \(4\) occurs twice/);
-    expect(await page.locator("section.slide:not([hidden]) .examples-table").innerText()).toMatch(/D\s+\[0,0,0,1,2,2,3,4,4\]\s+9\s+The last knot \(4\) occurs twice/);
+    expect(await page.locator("section.slide:not([hidden]) .knot-message").innerText()).toMatch(
+      /^The last knot \(4\) occurs twice/,
+    );
+    expect(await page.locator("section.slide:not([hidden]) .examples-table").innerText()).toMatch(
+      /D\s+\[0,0,0,1,2,2,3,4,4\]\s+9\s+The last knot \(4\) occurs twice/,
+    );
     await page.locator("section.slide:not([hidden]) .knot-example", { hasText: /^B$/ }).click();
-    const meaning = await page.locator("section.slide:not([hidden]) .meaning dd").nth(3).evaluate((el) => el.querySelector(".katex-mathml") ? [...el.childNodes].map((n) => (n instanceof Element ? n.querySelector("annotation")?.textContent ?? n.textContent : n.textContent)).join("") : el.textContent);
+    const meaning = await page
+      .locator("section.slide:not([hidden]) .meaning dd")
+      .nth(3)
+      .evaluate((el) =>
+        el.querySelector(".katex-mathml")
+          ? [...el.childNodes]
+              .map((n) =>
+                n instanceof Element ? (n.querySelector("annotation")?.textContent ?? n.textContent) : n.textContent,
+              )
+              .join("")
+          : el.textContent,
+      );
     expect(meaning).toBe("1: defect 1, so C^{2}; 2: defect 2, so C^{1}");
     await page.context().close();
   });
 
   it("refuses a knot vector in a link with a message, and shows the lecture's own", async () => {
     const { page } = await open(deckUrl(`index.html#/${KV}/0?knots=0,0,1,1&degree=3`));
-    expect(await page.locator(".toast").innerText()).toMatch(/The knot vector in this link was refused: The first knot \(0\) occurs twice/);
-    expect(await page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label")).toMatch(/\[0, 0, 0, 2, 4, 4, 4\]/);
+    expect(await page.locator(".toast").innerText()).toMatch(
+      /The knot vector in this link was refused: The first knot \(0\) occurs twice/,
+    );
+    expect(
+      await page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label"),
+    ).toMatch(/\[0, 0, 0, 2, 4, 4, 4\]/);
     await page.context().close();
   });
 });
@@ -95,7 +118,9 @@ describe("dragging control points", () => {
   it("counts de Casteljau's interpolations on An Issue as points are added", async () => {
     const { page } = await open(deckUrl("index.html#/2/2"));
     const caption = page.locator("section.slide:not([hidden]) .caption").first();
-    expect(await caption.innerText()).toBe("11 control points, degree n = 10: de Casteljau takes n(n+1)/2 = 55 interpolations per point, 11,055 for the 201 points drawn.");
+    expect(await caption.innerText()).toBe(
+      "11 control points, degree n = 10: de Casteljau takes n(n+1)/2 = 55 interpolations per point, 11,055 for the 201 points drawn.",
+    );
     await page.locator("section.slide:not([hidden]) button", { hasText: "Add point" }).click();
     expect(await caption.innerText()).toMatch(/^12 control points, degree n = 11: .* = 66 interpolations/);
     await page.locator("section.slide:not([hidden]) button", { hasText: "Remove point" }).click();
@@ -110,14 +135,18 @@ describe("dragging control points", () => {
   it("shows on An Issue that dragging one point moves the whole curve", async () => {
     const { page } = await open(deckUrl("index.html#/2/4"));
     const pull = page.locator("section.slide:not([hidden]) .caption").nth(1);
-    expect(await pull.innerText()).toMatch(/^Control point 6 pulls on 199 of the 201 points drawn \(its basis function is positive there\); 199 moved by more than 10⁻¹²\./);
+    expect(await pull.innerText()).toMatch(
+      /^Control point 6 pulls on 199 of the 201 points drawn \(its basis function is positive there\); 199 moved by more than 10⁻¹²\./,
+    );
     const handle = page.locator("section.slide:not([hidden]) circle.handle").nth(2);
     const box = (await handle.boundingBox())!;
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
     await page.mouse.move(box.x + 10, box.y - 80, { steps: 4 });
     await page.mouse.up();
-    expect(await pull.innerText()).toMatch(/^Control point 3 pulls on 199 of the 201 points drawn .*; 1\d\d moved by more than 10⁻¹²\./);
+    expect(await pull.innerText()).toMatch(
+      /^Control point 3 pulls on 199 of the 201 points drawn .*; 1\d\d moved by more than 10⁻¹²\./,
+    );
     await page.screenshot({ path: `${SHOTS}/an-issue-dragged.png` });
     await page.context().close();
   });

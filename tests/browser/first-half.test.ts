@@ -46,7 +46,9 @@ describe("Piece-wise Polynomials and its picture", () => {
     const { page, errors } = await open(deckUrl(`index.html#/${SLIDE["Piece-wise Polynomials: the picture"]}/4`));
     const rows = async () => (await on(page, ".limits tbody tr").allInnerTexts()).map((r) => r.split("\t").pop());
     expect(await rows()).toEqual(["equal", "equal", "jumps by -25.200"]);
-    expect(await on(page, ".caption").first().innerText()).toBe("So f is C¹ at α₂ and no more: its knot appears 2 times (defect 2), leaving C¹.");
+    expect(await on(page, ".caption").first().innerText()).toBe(
+      "So f is C¹ at α₂ and no more: its knot appears 2 times (defect 2), leaving C¹.",
+    );
     await drag(page, 2, 0, -50);
     const after = await rows();
     expect(after.slice(0, 2)).toEqual(["equal", "equal"]);
@@ -74,7 +76,11 @@ describe("Defect", () => {
     const { page, errors } = await open(deckUrl(`index.html#/${n}/3`));
     const forced = () => on(page, ".limits tbody tr.forced").count();
     expect(await forced()).toBe(3);
-    for (const [d, count] of [[0, 4], [2, 2], [3, 1]] as const) {
+    for (const [d, count] of [
+      [0, 4],
+      [2, 2],
+      [3, 1],
+    ] as const) {
       await on(page, `.defect-controls input[value="${d}"]`).check();
       expect(await forced()).toBe(count);
       const rows = await on(page, ".limits tbody tr.forced").allInnerTexts();
@@ -107,10 +113,14 @@ describe("Defect", () => {
   it("shows p₁ = p₂ for the answer, and refuses a defect in a link that is not 0 to 3", async () => {
     const answer = await open(deckUrl(`index.html#/${n}/2`));
     expect(await on(answer.page, "path.piece").count()).toBe(1);
-    expect(await on(answer.page, "svg.figure").getAttribute("aria-label")).toBe("Defect 0 at α₂ = 1: p₁ and p₂ are one cubic on [0, 2].");
+    expect(await on(answer.page, "svg.figure").getAttribute("aria-label")).toBe(
+      "Defect 0 at α₂ = 1: p₁ and p₂ are one cubic on [0, 2].",
+    );
     await answer.page.context().close();
     const bad = await open(deckUrl(`index.html#/${n}/3?d=7`));
-    expect(await bad.page.locator(".toast").innerText()).toMatch(/The defect in this link \("7"\) must be 0, 1, 2 or 3/);
+    expect(await bad.page.locator(".toast").innerText()).toMatch(
+      /The defect in this link \("7"\) must be 0, 1, 2 or 3/,
+    );
     expect(await on(bad.page, ".defect-controls input:checked").getAttribute("value")).toBe("1");
     await bad.page.context().close();
   });
@@ -126,7 +136,9 @@ describe("Free Dimensions", () => {
     await on(page, ".knot-degree").fill("2");
     expect(await sum.innerText()).toBe("Here: 3 + 2 + 1 + 2 = 8, which is m − D + 1 = 9 − 2 + 1 = 8.");
     await on(page, ".knot-text").fill("0 0 1 1 1 2 2");
-    expect(await on(page, ".knot-message").innerText()).toMatch(/^Knot 3 \(1\) occurs 3 times; a degree-2 knot vector allows at most 2\./);
+    expect(await on(page, ".knot-message").innerText()).toMatch(
+      /^Knot 3 \(1\) occurs 3 times; a degree-2 knot vector allows at most 2\./,
+    );
     expect(await sum.innerText()).toBe("Here: 3 + 2 + 1 + 2 = 8, which is m − D + 1 = 9 − 2 + 1 = 8.");
     expect(errors).toEqual([]);
     await page.context().close();
@@ -137,8 +149,15 @@ describe("A Small Example", () => {
   it("typesets the two relations and shows a dragged member of V meeting both", async () => {
     const { page, errors } = await open(deckUrl(`index.html#/${SLIDE["Interpretation: A Small Example"]}/4`));
     const annotations = await on(page, ".relations annotation").allTextContents();
-    expect(annotations).toEqual(["p_1'(1) = p_2'(1)", "a_1 + 2a_2 = b_1 + 2b_2", "p_1(1) = p_2(1)", "a_0 + a_1 + a_2 = b_0 + b_1 + b_2"]);
-    expect(await readText(on(page, ".count-sum"))).toBe("So there are 6 variables and 2 relations between them: the dimension of V is 6 − 2 = 4.");
+    expect(annotations).toEqual([
+      "p_1'(1) = p_2'(1)",
+      "a_1 + 2a_2 = b_1 + 2b_2",
+      "p_1(1) = p_2(1)",
+      "a_0 + a_1 + a_2 = b_0 + b_1 + b_2",
+    ]);
+    expect(await readText(on(page, ".count-sum"))).toBe(
+      "So there are 6 variables and 2 relations between them: the dimension of V is 6 − 2 = 4.",
+    );
     await drag(page, 2, 0, 60);
     const live = await readText(on(page, ".caption").first());
     const reads = [...live.matchAll(/reads (-?\d+\.\d+) = (-?\d+\.\d+)/g)];
@@ -166,7 +185,9 @@ describe("Pictorially, a larger example", () => {
     expect(page.url()).toMatch(/\?ins=3$/);
     // The end of the domain is already there D times: the kernel refuses, in words.
     await page.mouse.click(box.x + 1, box.y + box.height / 2);
-    expect(await on(page, ".knot-message").innerText()).toBe("0 is an end of the domain and occurs 3 times, the most a degree-3 knot vector allows; it cannot be inserted again.");
+    expect(await on(page, ".knot-message").innerText()).toBe(
+      "0 is an end of the domain and occurs 3 times, the most a degree-3 knot vector allows; it cannot be inserted again.",
+    );
     expect(await dims()).toEqual(["5", "6", "7", "8"]);
     expect(errors).toEqual([]);
     await page.context().close();
@@ -179,11 +200,17 @@ describe("Interpretation: More Examples", () => {
     const rows = (await on(page, ".more-examples tbody tr").allInnerTexts()).map((r) => r.split("\t"));
     expect(rows.map((r) => r[3])).toEqual(["4", "5", "6", "7"]);
     expect(rows[0]![2]).toBe("the space of all cubic polynomial functions on [0, 1]");
-    expect(rows[3]![2]).toBe("the space of all piece-wise polynomial functions of degree 3 on [0, 4] with (i) defect 1 at 1 and (ii) defect 2 at 2");
-    expect(await on(page, ".count-sum").innerText()).toBe("V(O) ⊂ V(A) ⊂ V(B): A is O with the knot 2 added, B is A with 1 added, and the dimensions grow 5, 6, 7.");
+    expect(rows[3]![2]).toBe(
+      "the space of all piece-wise polynomial functions of degree 3 on [0, 4] with (i) defect 1 at 1 and (ii) defect 2 at 2",
+    );
+    expect(await on(page, ".count-sum").innerText()).toBe(
+      "V(O) ⊂ V(A) ⊂ V(B): A is O with the knot 2 added, B is A with 1 added, and the dimensions grow 5, 6, 7.",
+    );
     await on(page, ".knot-degree").fill("3");
     await on(page, ".knot-text").fill("0 0 0 1 1 1");
-    expect(await on(page, ".your-answer").innerText()).toBe("V([0,0,0,1,1,1]) is the space of all cubic polynomial functions on [0, 1]; its dimension is 6 − 3 + 1 = 4.");
+    expect(await on(page, ".your-answer").innerText()).toBe(
+      "V([0,0,0,1,1,1]) is the space of all cubic polynomial functions on [0, 1]; its dimension is 6 − 3 + 1 = 4.",
+    );
     await on(page, ".knot-text").fill("0 0 0 1 1");
     expect(await on(page, ".knot-message").innerText()).toMatch(/^The last knot \(1\) occurs twice/);
     expect(await on(page, ".your-answer").innerText()).toMatch(/^V\(\[0,0,0,1,1,1\]\)/);

@@ -18,7 +18,9 @@ export interface Opened {
 let browser: Browser;
 
 /** Connects this test file to the shared Chromium. */
-export function useBrowser(): { open(url: string, options?: BrowserContextOptions & { motion?: boolean; ready?: string }): Promise<Opened> } {
+export function useBrowser(): {
+  open: (url: string, options?: BrowserContextOptions & { motion?: boolean; ready?: string }) => Promise<Opened>;
+} {
   beforeAll(async () => {
     browser = await chromium.connect(inject("wsEndpoint"));
   });
@@ -28,7 +30,11 @@ export function useBrowser(): { open(url: string, options?: BrowserContextOption
   return {
     async open(url, options = {}) {
       const { motion = false, ready = "[data-ready=true]", ...contextOptions } = options;
-      const context = await browser.newContext({ viewport: { width: 1280, height: 764 }, reducedMotion: motion ? "no-preference" : "reduce", ...contextOptions });
+      const context = await browser.newContext({
+        viewport: { width: 1280, height: 764 },
+        reducedMotion: motion ? "no-preference" : "reduce",
+        ...contextOptions,
+      });
       const page = await context.newPage();
       const errors: string[] = [];
       page.on("console", (m) => {
@@ -53,7 +59,10 @@ export async function onScreen(page: Page): Promise<{ title: string; slide: numb
 /** The deck's slide titles and step counts, read from the contents and each slide's controls. */
 export async function deckShape(page: Page): Promise<{ title: string; steps: number }[]> {
   return page.evaluate(() =>
-    [...document.querySelectorAll<HTMLButtonElement>(".contents-list button")].map((b) => ({ title: b.textContent ?? "", steps: Number(b.dataset.steps) })),
+    [...document.querySelectorAll<HTMLButtonElement>(".contents-list button")].map((b) => ({
+      title: b.textContent ?? "",
+      steps: Number(b.dataset.steps),
+    })),
   );
 }
 
@@ -65,14 +74,28 @@ export async function visibleMarkup(page: Page): Promise<string> {
   await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
   return page.evaluate(() => {
     // Numbers rounded; the serial numbers in the ids of form fields (which slide was built first) dropped.
-    const round = (s: string) => s.replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10)).replace(/\b(knots|defect|insert)-\d+/g, "$1-N");
+    const round = (s: string) =>
+      s
+        .replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m) * 10) / 10))
+        .replace(/\b(knots|defect|insert)-\d+/g, "$1-N");
     const walk = (n: Node): string => {
       if (n.nodeType === Node.TEXT_NODE) return round(n.textContent ?? "");
       if (!(n instanceof Element)) return "";
       const attrs = [...n.attributes]
         .filter((a) => a.name !== "style" || n.closest("svg") === null)
         .filter((a) => !(a.name === "class" && a.value.split(/\s+/).every((c) => c === "" || c === "current")))
-        .map((a) => `${a.name}="${round(a.name === "class" ? a.value.split(/\s+/).filter((c) => c !== "current").sort().join(" ") : a.value)}"`)
+        .map(
+          (a) =>
+            `${a.name}="${round(
+              a.name === "class"
+                ? a.value
+                    .split(/\s+/)
+                    .filter((c) => c !== "current")
+                    .sort()
+                    .join(" ")
+                : a.value,
+            )}"`,
+        )
         .sort()
         .join(" ");
       return `<${n.tagName.toLowerCase()} ${attrs}>${[...n.childNodes].map(walk).join("")}</${n.tagName.toLowerCase()}>`;

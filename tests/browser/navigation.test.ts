@@ -62,7 +62,8 @@ describe("the deck in a real browser, served from a sub-path", () => {
   it("opens an edited state from its link as it was left: An Issue after a drag at its last step", async () => {
     const { page } = await open(deckUrl("index.html#/2/4"));
     // Positions to the pixel: a link keeps coordinates to 3 decimals.
-    const at = (cs: Element[]) => cs.map((c) => `${Math.round(Number(c.getAttribute("cx")))},${Math.round(Number(c.getAttribute("cy")))}`);
+    const at = (cs: Element[]) =>
+      cs.map((c) => `${Math.round(Number(c.getAttribute("cx")))},${Math.round(Number(c.getAttribute("cy")))}`);
     const handles = () => page.locator("section.slide:not([hidden]) circle.handle").evaluateAll(at);
     const curve = () => page.locator("section.slide:not([hidden]) path.curve").first().getAttribute("d");
     const box = (await page.locator("section.slide:not([hidden]) circle.handle").nth(2).boundingBox())!;
@@ -80,14 +81,17 @@ describe("the deck in a real browser, served from a sub-path", () => {
     const fresh = await open(link);
     expect(await fresh.page.locator("section.slide:not([hidden]) circle.handle").evaluateAll(at)).toEqual(before);
     const fix = (d: string | null) => (d ?? "").replace(/-?\d+\.\d+/g, (m) => String(Math.round(Number(m))));
-    expect(fix(await fresh.page.locator("section.slide:not([hidden]) path.curve").first().getAttribute("d"))).toBe(fix(path));
+    expect(fix(await fresh.page.locator("section.slide:not([hidden]) path.curve").first().getAttribute("d"))).toBe(
+      fix(path),
+    );
     await page.context().close();
     await fresh.page.context().close();
   });
 
   it("resets a slide's edits when a link without them is followed, and keeps the linked step", async () => {
     const { page } = await open(deckUrl(`index.html#/${KV}/2?knots=0,0,0,1,1,1&degree=3`));
-    const label = () => page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label");
+    const label = () =>
+      page.locator("section.slide:not([hidden]) .column-figure svg.figure").getAttribute("aria-label");
     expect(await label()).toMatch(/\[0, 0, 0, 1, 1, 1\]/);
     await page.evaluate((kv) => (location.hash = `#/${kv}/3`), KV);
     await expect.poll(label).toMatch(/\[0, 0, 0, 2, 4, 4, 4\]/);
@@ -135,11 +139,15 @@ describe("the deck in a real browser, served from a sub-path", () => {
   it("says what is wrong with a malformed link and keeps the slide that was on screen", async () => {
     const { page } = await open(deckUrl("index.html#/2/1"));
     await page.evaluate(() => (location.hash = "#/99"));
-    await expect.poll(() => page.locator(".toast").innerText()).toMatch(/There is no slide 99: the deck has slides 1 to \d+\. Showing slide 2 instead\./);
+    await expect
+      .poll(() => page.locator(".toast").innerText())
+      .toMatch(/There is no slide 99: the deck has slides 1 to \d+\. Showing slide 2 instead\./);
     expect(await onScreen(page)).toMatchObject({ slide: 2, step: 1 });
     expect(page.url()).toMatch(/#\/2\/1$/);
     await page.evaluate(() => (location.hash = "#/2/77"));
-    await expect.poll(() => page.locator(".toast").innerText()).toMatch(/Slide 2 has steps 0 to 4; there is no step 77/);
+    await expect
+      .poll(() => page.locator(".toast").innerText())
+      .toMatch(/Slide 2 has steps 0 to 4; there is no step 77/);
     await page.evaluate(() => (location.hash = "#hello"));
     await expect.poll(() => page.locator(".toast").innerText()).toMatch(/not one this deck understands/);
     expect(await onScreen(page)).toMatchObject({ slide: 2, step: 1 });
@@ -155,9 +163,16 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.keyboard.press("o");
     await expect.poll(() => page.locator(".contents-dialog").getAttribute("open")).not.toBeNull();
     await page.keyboard.type("knot");
-    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual(["Knot Vector", "The Knot Insertion", "Basis Functions: any knot vector"]);
+    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual([
+      "Knot Vector",
+      "The Knot Insertion",
+      "Basis Functions: any knot vector",
+    ]);
     await page.keyboard.type(" v");
-    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual(["Knot Vector", "Basis Functions: any knot vector"]);
+    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual([
+      "Knot Vector",
+      "Basis Functions: any knot vector",
+    ]);
     await page.keyboard.press("Enter");
     expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 0 });
     await page.keyboard.press("Escape");
@@ -172,7 +187,9 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.keyboard.press("g");
     await page.keyboard.type("42");
     await page.keyboard.press("Enter");
-    expect(await page.locator(".goto-message").innerText()).toMatch(/There is no slide "42": type a number from 1 to \d+/);
+    expect(await page.locator(".goto-message").innerText()).toMatch(
+      /There is no slide "42": type a number from 1 to \d+/,
+    );
     await page.locator("#goto-number").fill("1");
     await page.keyboard.press("Enter");
     expect(await onScreen(page)).toMatchObject({ slide: 1 });
@@ -196,13 +213,19 @@ describe("the deck in a real browser, served from a sub-path", () => {
   });
 
   it("swipes between slides on a touch screen, but not while dragging a point", async () => {
-    const { page } = await open(deckUrl(`index.html#/${KV}`), { hasTouch: true, isMobile: true, viewport: { width: 844, height: 390 } });
+    const { page } = await open(deckUrl(`index.html#/${KV}`), {
+      hasTouch: true,
+      isMobile: true,
+      viewport: { width: 844, height: 390 },
+    });
     const swipe = async (fromX: number, toX: number, y: number) => {
       await page.evaluate(
         ([a, b, yy]) => {
           const target = document.elementFromPoint(a!, yy!) ?? document.body;
           const touch = (x: number) => new Touch({ identifier: 1, target, clientX: x, clientY: yy! });
-          target.dispatchEvent(new TouchEvent("touchstart", { touches: [touch(a!)], changedTouches: [touch(a!)], bubbles: true }));
+          target.dispatchEvent(
+            new TouchEvent("touchstart", { touches: [touch(a!)], changedTouches: [touch(a!)], bubbles: true }),
+          );
           target.dispatchEvent(new TouchEvent("touchend", { touches: [], changedTouches: [touch(b!)], bubbles: true }));
         },
         [fromX, toX, y],
@@ -220,7 +243,11 @@ describe("the deck in a real browser, served from a sub-path", () => {
     const box = await projector.page.locator(".stage").boundingBox();
     expect(box!.width / box!.height).toBeCloseTo(16 / 9, 2);
     await projector.page.screenshot({ path: `${SHOTS}/projector-1280x720.png` });
-    const phone = await open(deckUrl("index.html#/2/4"), { viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+    const phone = await open(deckUrl("index.html#/2/4"), {
+      viewport: { width: 390, height: 844 },
+      isMobile: true,
+      hasTouch: true,
+    });
     expect(await phone.page.locator(".deck").getAttribute("class")).toMatch(/portrait/);
     const p = await phone.page.locator(".stage").boundingBox();
     expect(p!.width).toBeLessThanOrEqual(391);
@@ -238,10 +265,14 @@ describe("playing the steps", () => {
     await page.locator("section.slide:not([hidden]) .step-play").click();
     expect(await page.locator("section.slide:not([hidden]) .step-play").getAttribute("aria-pressed")).toBe("true");
     await expect.poll(async () => (await onScreen(page)).step, { timeout: 8000 }).toBe(4);
-    await expect.poll(() => page.locator("section.slide:not([hidden]) .step-play").getAttribute("aria-pressed")).toBe("false");
+    await expect
+      .poll(() => page.locator("section.slide:not([hidden]) .step-play").getAttribute("aria-pressed"))
+      .toBe("false");
     await page.locator("section.slide:not([hidden]) .step-scrubber").fill("1");
     expect(await onScreen(page)).toMatchObject({ slide: KV, step: 1 });
-    expect(await page.locator("section.slide:not([hidden]) .step-name").innerText()).toBe("Step 1 of 4: No entry more than D times");
+    expect(await page.locator("section.slide:not([hidden]) .step-name").innerText()).toBe(
+      "Step 1 of 4: No entry more than D times",
+    );
     await page.context().close();
   });
 

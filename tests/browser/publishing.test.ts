@@ -14,8 +14,12 @@ describe("embedding in a course page on another origin", () => {
     // Tall enough that Chromium paints both iframes (it skips painting iframes out of view).
     const { page, errors } = await open(example(), { ready: "#log", viewport: { width: 1280, height: 1600 } });
     const log = page.locator("#log");
-    await expect.poll(() => log.innerText()).toMatch(/deck: \{"type":"bspline-deck","event":"ready","slide":1,"step":0,"slideCount":\d+/);
-    await expect.poll(() => log.innerText()).toMatch(new RegExp(`single: \\{"type":"bspline-deck","event":"ready","slide":${KV},`));
+    await expect
+      .poll(() => log.innerText())
+      .toMatch(/deck: \{"type":"bspline-deck","event":"ready","slide":1,"step":0,"slideCount":\d+/);
+    await expect
+      .poll(() => log.innerText())
+      .toMatch(new RegExp(`single: \\{"type":"bspline-deck","event":"ready","slide":${KV},`));
     const deck = page.frameLocator("#deck");
     expect(await deck.locator(".bar").isVisible()).toBe(false);
     await page.locator("#slide").fill("2");
@@ -39,7 +43,7 @@ describe("embedding in a course page on another origin", () => {
       const answer = (id: number) =>
         new Promise<unknown>((resolve) =>
           window.addEventListener("message", function on(e) {
-            if (e.data?.id === id) {
+            if ((e.data as { id?: number } | null)?.id === id) {
               window.removeEventListener("message", on);
               resolve(e.data);
             }
@@ -51,8 +55,16 @@ describe("embedding in a course page on another origin", () => {
       frame.postMessage({ type: "bspline-deck", method: "position", id: 102 }, origin);
       return [await bad, await good];
     }, inject("deckOrigin"));
-    expect(reply[0]).toEqual({ type: "bspline-deck", id: 101, error: 'Unknown method "eval"; the deck accepts goTo, step, next, previous, position.' });
-    expect(reply[1]).toMatchObject({ type: "bspline-deck", id: 102, result: { slide: 1, step: 0, title: "B-Splines" } });
+    expect(reply[0]).toEqual({
+      type: "bspline-deck",
+      id: 101,
+      error: 'Unknown method "eval"; the deck accepts goTo, step, next, previous, position.',
+    });
+    expect(reply[1]).toMatchObject({
+      type: "bspline-deck",
+      id: 102,
+      result: { slide: 1, step: 0, title: "B-Splines" },
+    });
     await page.context().close();
   });
 
@@ -137,7 +149,9 @@ describe("the single HTML file", () => {
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     expect(requests.length).toBeGreaterThan(0);
     expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 4 });
-    expect(await page.evaluate(async () => (await document.fonts.ready, document.fonts.check("20px KaTeX_Main")))).toBe(true);
+    expect(await page.evaluate(async () => (await document.fonts.ready, document.fonts.check("20px KaTeX_Main")))).toBe(
+      true,
+    );
     await page.keyboard.press("ArrowLeft");
     expect(await onScreen(page)).toMatchObject({ step: 3 });
     expect(requests.filter((u) => !u.startsWith("file:") && !u.startsWith("data:"))).toEqual([]);

@@ -37,7 +37,11 @@ const TYPES: Record<string, string> = {
 
 /** A static server for `dir`, mounted at `prefix`, on a free port of the loopback address. */
 async function serve(dir: string, prefix: string): Promise<{ server: Server; origin: string }> {
-  const server = createServer(async (req, res) => {
+  const server = createServer((req, res) => void respond(req, res));
+  async function respond(
+    req: import("node:http").IncomingMessage,
+    res: import("node:http").ServerResponse,
+  ): Promise<void> {
     const url = new URL(req.url ?? "/", "http://localhost");
     if (!url.pathname.startsWith(prefix)) {
       res.writeHead(404).end("not here");
@@ -55,7 +59,7 @@ async function serve(dir: string, prefix: string): Promise<{ server: Server; ori
     } catch {
       res.writeHead(404).end("not found");
     }
-  });
+  }
   await new Promise<void>((ok) => server.listen(0, "127.0.0.1", ok));
   const address = server.address();
   if (address === null || typeof address === "string") throw new Error("no port");
@@ -91,7 +95,11 @@ export default async function setup(project: TestProject): Promise<() => Promise
   const host = await serve(dist, "/");
   let browser: BrowserServer;
   try {
-    browser = await chromium.launchServer({ executablePath: await chromiumPath(), args: CHROMIUM_ARGS, headless: true });
+    browser = await chromium.launchServer({
+      executablePath: await chromiumPath(),
+      args: CHROMIUM_ARGS,
+      headless: true,
+    });
   } catch (e) {
     deck.server.close();
     host.server.close();

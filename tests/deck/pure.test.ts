@@ -22,7 +22,9 @@ describe("the URL hash", () => {
     expect(parseHash("#/0", shape)).toMatchObject({ ok: false });
     expect(parseHash("#/1/1", shape)).toEqual({ ok: false, message: "Slide 1 has no steps; there is no step 1." });
     expect(parseHash("#/2/5", shape)).toEqual({ ok: false, message: "Slide 2 has steps 0 to 4; there is no step 5." });
-    expect(parseHash("#/two", shape)).toMatchObject({ ok: false, message: expect.stringMatching(/expects #\/slide or #\/slide\/step/) });
+    const two = parseHash("#/two", shape);
+    expect(two.ok).toBe(false);
+    expect(two.ok ? "" : two.message).toMatch(/expects #\/slide or #\/slide\/step/);
   });
   it("writes the shortest hash for a place", () => {
     expect(formatHash(2, 0)).toBe("#/2");
@@ -36,15 +38,15 @@ describe("the keys", () => {
     expect(["ArrowRight", " ", "PageDown", "n", "N"].map((k) => actionOf(key(k)))).toEqual(Array(5).fill("next"));
     expect(["ArrowLeft", "PageUp", "p", "P"].map((k) => actionOf(key(k)))).toEqual(Array(4).fill("previous"));
     expect(actionOf(key(" ", true))).toBe("previous");
-    expect([actionOf(key("Home")), actionOf(key("End")), actionOf(key("f")), actionOf(key("o")), actionOf(key("Escape")), actionOf(key("g")), actionOf(key("?"))]).toEqual([
-      "first",
-      "last",
-      "fullscreen",
-      "contents",
-      "close",
-      "goto",
-      "help",
-    ]);
+    expect([
+      actionOf(key("Home")),
+      actionOf(key("End")),
+      actionOf(key("f")),
+      actionOf(key("o")),
+      actionOf(key("Escape")),
+      actionOf(key("g")),
+      actionOf(key("?")),
+    ]).toEqual(["first", "last", "fullscreen", "contents", "close", "goto", "help"]);
   });
   it("leave shortcuts with Ctrl, Alt or Meta to the browser", () => {
     expect(actionOf({ ...key("p"), ctrlKey: true })).toBeNull();

@@ -7,7 +7,12 @@ const codes = (problems: KnotProblem[]) => problems.map((p) => [p.code, p.index]
 
 describe("checkKnots", () => {
   it("returns [] for the lecture's valid knot vectors", () => {
-    for (const k of [[0, 0, 0, 1, 1, 1], [0, 0, 0, 2, 4, 4, 4], [0, 0, 0, 2, 2, 4, 4, 4], [0, 0, 0, 1, 2, 2, 4, 4, 4]]) {
+    for (const k of [
+      [0, 0, 0, 1, 1, 1],
+      [0, 0, 0, 2, 4, 4, 4],
+      [0, 0, 0, 2, 2, 4, 4, 4],
+      [0, 0, 0, 1, 2, 2, 4, 4, 4],
+    ]) {
       expect(checkKnots(k, 3)).toEqual([]);
     }
     expect(checkKnots([0, 0, 1, 2, 2], 2)).toEqual([]);
@@ -39,12 +44,18 @@ describe("checkKnots", () => {
   it("says which entries are not numbers or not finite", () => {
     expect(codes(checkKnots([0, 0, Number.NaN, 1, 1, 1], 3))).toEqual([["not-a-number", 2]]);
     expect(codes(checkKnots([0, 0, 0, Infinity, 1, 1], 3))).toEqual([["not-finite", 3]]);
-    expect(codes(checkKnots([0, "1", 1] as unknown as number[], 2))).toEqual([["not-a-number", 1]]);
+    expect(codes(checkKnots([0, "1", 1] as unknown, 2))).toEqual([["not-a-number", 1]]);
     expect(checkKnots([0, 0, Number.NaN, 1, 1, 1], 3)[0]!.message).toBe("Knot 3 (NaN) is not a number.");
   });
 
   it("refuses an empty vector, an empty domain and a bad degree", () => {
-    expect(checkKnots([], 3)).toEqual([{ code: "empty", index: null, message: "The knot vector is empty. A degree-3 knot vector needs at least 6 entries." }]);
+    expect(checkKnots([], 3)).toEqual([
+      {
+        code: "empty",
+        index: null,
+        message: "The knot vector is empty. A degree-3 knot vector needs at least 6 entries.",
+      },
+    ]);
     expect(codes(checkKnots([1, 1, 1], 3))).toEqual([["empty-domain", null]]);
     expect(codes(checkKnots([0, 0, 0, 1, 1, 1], 0))).toEqual([["invalid-degree", null]]);
     expect(codes(checkKnots([0, 0, 0, 1, 1, 1], 2.5))).toEqual([["invalid-degree", null]]);
@@ -54,9 +65,12 @@ describe("checkKnots", () => {
 
   it("finds every valid knot vector valid", () => {
     fc.assert(
-      fc.property(fc.integer({ min: 1, max: 6 }).chain((d) => knotVectorArb(d).map((k) => [d, k] as const)), ([d, k]) => {
-        expect(checkKnots(k, d)).toEqual([]);
-      }),
+      fc.property(
+        fc.integer({ min: 1, max: 6 }).chain((d) => knotVectorArb(d).map((k) => [d, k] as const)),
+        ([d, k]) => {
+          expect(checkKnots(k, d)).toEqual([]);
+        },
+      ),
     );
   });
 
@@ -80,7 +94,7 @@ describe("checkKnots", () => {
     const hostile = new Proxy([0, 0, 1, 1], {
       get(target, prop) {
         if (prop === "2") throw new Error("no");
-        return Reflect.get(target, prop);
+        return Reflect.get(target, prop) as unknown;
       },
     });
     expect(codes(checkKnots(hostile, 2))).toEqual([["unreadable", null]]);

@@ -30,7 +30,16 @@ describe("evaluate validates a spline once, not on every call", () => {
 });
 
 describe("evaluateMany", () => {
-  const spline: Spline = { degree: 2, knots: [0, 0, 1, 2, 2], points: [[0, 0], [1, 2], [2, 0], [3, 1]] };
+  const spline: Spline = {
+    degree: 2,
+    knots: [0, 0, 1, 2, 2],
+    points: [
+      [0, 0],
+      [1, 2],
+      [2, 0],
+      [3, 1],
+    ],
+  };
 
   it("writes into an array of the caller's when one is given, and returns it", () => {
     const into = new Float64Array(6);

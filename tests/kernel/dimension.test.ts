@@ -65,7 +65,11 @@ describe("counting the dimension the lecture's way", () => {
   it("lists each breakpoint with its defect, continuity and D - d + 1 relations", () => {
     const count = countDimension([0, 0, 0, 1, 2, 2, 4, 4, 4], 3);
     expect(count.breakpoints).toEqual([0, 1, 2, 4]);
-    expect(count.pieces.map((p) => p.interval)).toEqual([[0, 1], [1, 2], [2, 4]]);
+    expect(count.pieces.map((p) => p.interval)).toEqual([
+      [0, 1],
+      [1, 2],
+      [2, 4],
+    ]);
     expect(count.junctions.map((j) => [j.at, j.defect, j.continuity, j.relations.length])).toEqual([
       [1, 1, 2, 3],
       [2, 2, 1, 2],

@@ -67,7 +67,13 @@ describe("the lecture's own numbers", () => {
   });
 
   it("inserting 2 into O gives A, 4/3 = 1/2 * 2/3 + 1/2 * 2, q3 = (p2 + p3)/2 and q4 = (p3 + p4)/2 (Pictorially)", () => {
-    const p = [[1, 5], [2, -1], [4, 3], [7, 0], [9, 2]];
+    const p = [
+      [1, 5],
+      [2, -1],
+      [4, 3],
+      [7, 0],
+      [9, 2],
+    ];
     const spline: Spline = { degree: 3, knots: O, points: p };
     const result = insertKnot(spline, 2);
     expect(result.spline.knots).toEqual(A);

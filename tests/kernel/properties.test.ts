@@ -41,7 +41,9 @@ describe("properties of every valid spline", () => {
       fc.property(splineAndParameterArb, ({ spline, t }) => {
         const w = basis(spline.knots, spline.degree, t);
         const dim = spline.points[0]!.length;
-        const combo = Array.from({ length: dim }, (_, c) => spline.points.reduce((acc, p, i) => acc + w[i]! * p[c]!, 0));
+        const combo = Array.from({ length: dim }, (_, c) =>
+          spline.points.reduce((acc, p, i) => acc + w[i]! * p[c]!, 0),
+        );
         expectClose(evaluate(spline, t), combo, magnitude(spline.points), tol);
       }),
     );
@@ -51,8 +53,13 @@ describe("properties of every valid spline", () => {
     const arb = splineArb.chain((spline) => {
       const [a, b] = domain(spline);
       const insertable = spline.knots.filter((k) => k > a && k < b && multiplicity(spline.knots, k) < spline.degree);
-      const t = insertable.length > 0 ? fc.oneof(fc.double({ min: a, max: b, noNaN: true }), fc.constantFrom(...insertable)) : fc.double({ min: a, max: b, noNaN: true });
-      return t.filter((x) => x > a && x < b && multiplicity(spline.knots, x) < spline.degree).map((x) => ({ spline, t: x }));
+      const t =
+        insertable.length > 0
+          ? fc.oneof(fc.double({ min: a, max: b, noNaN: true }), fc.constantFrom(...insertable))
+          : fc.double({ min: a, max: b, noNaN: true });
+      return t
+        .filter((x) => x > a && x < b && multiplicity(spline.knots, x) < spline.degree)
+        .map((x) => ({ spline, t: x }));
     });
     fc.assert(
       fc.property(arb, ({ spline, t }) => {
@@ -131,7 +138,10 @@ describe("properties of every valid spline", () => {
     fc.assert(
       fc.property(splineArb, fc.nat(), fc.double({ min: 0.5, max: 5, noNaN: true }), (spline, pick, delta) => {
         const i = pick % spline.points.length;
-        const moved: Spline = { ...spline, points: spline.points.map((p, j) => (j === i ? p.map((x) => x + delta) : p)) };
+        const moved: Spline = {
+          ...spline,
+          points: spline.points.map((p, j) => (j === i ? p.map((x) => x + delta) : p)),
+        };
         const [lo, hi] = support(spline.knots, spline.degree, i);
         const ts = samples(spline, 41);
         const before = evaluateMany(spline, ts);
@@ -170,7 +180,9 @@ describe("properties of every valid spline", () => {
         const flat = evaluateMany(spline, ts);
         const dim = spline.points[0]!.length;
         expect(flat).toHaveLength(ts.length * dim);
-        ts.forEach((t, k) => expectClose(flat.subarray(k * dim, k * dim + dim), evaluate(spline, t), magnitude(spline.points), tol));
+        ts.forEach((t, k) =>
+          expectClose(flat.subarray(k * dim, k * dim + dim), evaluate(spline, t), magnitude(spline.points), tol),
+        );
       }),
     );
   });
