@@ -4,7 +4,7 @@ import { chromium, type Browser, type BrowserContextOptions, type Page } from "p
 import { afterAll, beforeAll, inject } from "vitest";
 
 /** Where the tests save screenshots of what they saw (not committed: look at them). */
-export const SHOTS = resolve(import.meta.dirname, "../../test-results/screenshots");
+export const SHOTS = resolve(process.env.TEST_OUT ?? resolve(import.meta.dirname, "../.."), "test-results/screenshots");
 mkdirSync(SHOTS, { recursive: true });
 
 export const deckUrl = (path = ""): string => `${inject("deckOrigin")}${inject("subPath")}${path}`;

@@ -22,6 +22,11 @@ declare module "vitest" {
 
 const root = resolve(import.meta.dirname, "../..");
 const SUB_PATH = "/course/b-splines/";
+/**
+ * Where the test builds go: the project's dist/ and dist-single/ by default; TEST_OUT=dir puts
+ * them (and the screenshots) elsewhere, so that two test runs on one machine do not collide.
+ */
+const OUT = process.env.TEST_OUT === undefined ? root : resolve(process.env.TEST_OUT);
 
 const TYPES: Record<string, string> = {
   ".html": "text/html; charset=utf-8",
@@ -86,11 +91,11 @@ export const CHROMIUM_ARGS = [
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   // Screenshots of this run only.
-  await rm(resolve(root, "test-results/screenshots"), { recursive: true, force: true });
+  await rm(resolve(OUT, "test-results/screenshots"), { recursive: true, force: true });
   const quiet = { root, logLevel: "warn" as const, configFile: resolve(root, "vite.config.ts") };
-  await build({ ...quiet, mode: "production" });
-  await build({ ...quiet, mode: "single" });
-  const dist = resolve(root, "dist");
+  await build({ ...quiet, mode: "production", build: { outDir: resolve(OUT, "dist"), emptyOutDir: true } });
+  await build({ ...quiet, mode: "single", build: { outDir: resolve(OUT, "dist-single"), emptyOutDir: true } });
+  const dist = resolve(OUT, "dist");
   const deck = await serve(dist, SUB_PATH);
   const host = await serve(dist, "/");
   let browser: BrowserServer;
@@ -109,7 +114,7 @@ export default async function setup(project: TestProject): Promise<() => Promise
   project.provide("deckOrigin", deck.origin);
   project.provide("hostOrigin", host.origin);
   project.provide("subPath", SUB_PATH);
-  project.provide("singleFile", resolve(root, "dist-single/index.html"));
+  project.provide("singleFile", resolve(OUT, "dist-single/index.html"));
   return async () => {
     await browser.close();
     deck.server.close();
