@@ -8,7 +8,7 @@
 import { resolve } from "node:path";
 import { createServer } from "vite";
 import { chromium } from "playwright-core";
-import { CHROMIUM_ARGS, chromiumPath } from "../tests/browser/setup.js";
+import { launchChromium } from "../tests/browser/setup.js";
 
 const MOVES = 300;
 
@@ -27,7 +27,7 @@ async function main(): Promise<void> {
   await server.listen();
   const address = server.httpServer!.address();
   const port = typeof address === "object" && address !== null ? address.port : 0;
-  const browser = await chromium.launch({ executablePath: await chromiumPath(), args: CHROMIUM_ARGS, headless: true });
+  const { browser } = await launchChromium((options) => chromium.launch(options));
   console.log(
     `\nDragging one point of a 1000-point cubic spline in Chromium ${browser.version()}, ${MOVES} pointer moves.`,
   );

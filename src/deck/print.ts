@@ -1,11 +1,11 @@
-import type { SlideContext, SlideSpec } from "./types.js";
+import type { Slide, SlideEnv } from "./slide.js";
 
 /**
  * The printed deck: one page per slide, and one per step of an animated slide (step 0 to the
  * last), each built afresh and shown at its step without motion. Replay from a known state is
  * what makes this possible: a page for step k is just show(k).
  */
-export function buildPrint(container: HTMLElement, slides: readonly SlideSpec[]): number {
+export function buildPrint(container: HTMLElement, slides: readonly Slide[]): number {
   container.replaceChildren();
   let pages = 0;
   slides.forEach((spec, i) => {
@@ -26,14 +26,14 @@ export function buildPrint(container: HTMLElement, slides: readonly SlideSpec[])
       foot.textContent = `${i + 1} / ${slides.length}${spec.steps.length > 0 ? ` · step ${step} of ${spec.steps.length}${step > 0 ? `: ${spec.steps[step - 1]}` : ""}` : ""}`;
       page.append(h, body, foot);
       container.append(page);
-      const context: SlideContext = {
+      const env: SlideEnv = {
         duration: () => 0,
-        stateChanged: () => {},
-        announce: () => {},
+        stateChanged: () => undefined,
+        announce: () => undefined,
         linkTo: () => "#",
-        replay: () => {},
+        replay: () => undefined,
       };
-      spec.build(body, context).show(step, false);
+      spec.mount(body, env).show(step, false);
       pages++;
     }
   });

@@ -1,8 +1,15 @@
 import katex from "katex";
 
-/** TeX as KaTeX HTML (with MathML for screen readers). */
+/**
+ * TeX as KaTeX HTML (with MathML for screen readers). A TeX error shows in red in the deck, but
+ * throws in the test build (tests/browser/setup.ts defines VITE_TEX_STRICT), so a typo fails a test.
+ */
 export function tex(source: string, display = false): string {
-  return katex.renderToString(source, { displayMode: display, throwOnError: false, output: "htmlAndMathml" });
+  return katex.renderToString(source, {
+    displayMode: display,
+    throwOnError: import.meta.env.VITE_TEX_STRICT === "1",
+    output: "htmlAndMathml",
+  });
 }
 
 /** An element holding rendered TeX. */

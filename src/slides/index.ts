@@ -1,5 +1,6 @@
 /** The deck's slides, in the lecture's order (../shared/lecture/OUTLINE.md). One file per slide. */
-import type { SlideSpec } from "../deck/types.js";
+import { legacy } from "../deck/legacy.js";
+import type { Slide } from "../deck/slide.js";
 import { title } from "./01-title.js";
 import { anIssue } from "./02-an-issue.js";
 import { option2 } from "./03-option-2.js";
@@ -26,33 +27,33 @@ import { basisFunctions, basisFunctionsAny } from "./23-basis-functions.js";
 import { decoupling, decouplingInsertions, decouplingPieces } from "./25-decoupling.js";
 import { wrapUp } from "./28-wrap-up.js";
 
-export const slides: readonly SlideSpec[] = [
-  title,
-  anIssue,
-  option2,
-  piecewisePolynomials,
-  piecewisePicture,
-  defect,
-  freeDimensions,
-  knotVector,
-  smallExample,
-  largerExample,
-  moreExamples,
-  grevilleAbscissa,
-  reCap,
-  deCasteljauSlide,
-  generalCase,
-  controlPolygonSlide,
-  knotInsertion,
-  pictorially,
-  evaluation,
-  bezierCase,
-  simpleGeneralCase,
-  properties,
-  basisFunctions,
-  basisFunctionsAny,
-  decoupling,
-  decouplingInsertions,
-  decouplingPieces,
-  wrapUp,
+export const slides: readonly Slide[] = [
+  legacy(title),
+  legacy(anIssue),
+  legacy(option2),
+  legacy(piecewisePolynomials),
+  legacy(piecewisePicture),
+  legacy(defect),
+  legacy(freeDimensions),
+  legacy(knotVector),
+  legacy(smallExample),
+  legacy(largerExample),
+  legacy(moreExamples),
+  legacy(grevilleAbscissa),
+  legacy(reCap),
+  legacy(deCasteljauSlide),
+  legacy(generalCase),
+  legacy(controlPolygonSlide),
+  legacy(knotInsertion),
+  legacy(pictorially),
+  legacy(evaluation),
+  legacy(bezierCase),
+  legacy(simpleGeneralCase),
+  legacy(properties),
+  legacy(basisFunctions),
+  legacy(basisFunctionsAny),
+  legacy(decoupling),
+  legacy(decouplingInsertions),
+  legacy(decouplingPieces),
+  legacy(wrapUp),
 ];

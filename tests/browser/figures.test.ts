@@ -36,7 +36,9 @@ describe("the knot-vector editor", () => {
     expect(await page.locator("section.slide:not([hidden]) .meaning").innerText()).toMatch(
       /m − D \+ 1 = 9 − 3 \+ 1 = 7/,
     );
-    expect(decodeURIComponent(page.url())).toMatch(new RegExp(`#/${KV}/3\\?knots=0,0,0,1,2,2,4,4,4&degree=3$`));
+    await expect
+      .poll(() => decodeURIComponent(page.url()))
+      .toMatch(new RegExp(`#/${KV}/3\\?knots=0,0,0,1,2,2,4,4,4&degree=3$`));
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     expect(
@@ -97,7 +99,7 @@ describe("dragging control points", () => {
     await page.mouse.up();
     expect(await curve.getAttribute("d")).not.toBe(before);
     expect(await handle.getAttribute("aria-label")).not.toBe("control point 4 at (4.0, 3.3)");
-    expect(page.url()).toMatch(/#\/1\?p=/);
+    await expect.poll(() => page.url()).toMatch(/#\/1\?p=/);
     expect(errors).toEqual([]);
     await page.context().close();
   });

@@ -24,7 +24,7 @@ describe("Option 2", () => {
     expect(await on(page, "line.tangent").count()).toBe(4);
     await drag(page, 4, 30, -40);
     expect(await status.first().getAttribute("data-continuity")).toBe("C0");
-    expect(page.url()).toMatch(/\?p=/);
+    await expect.poll(() => page.url()).toMatch(/\?p=/);
     await on(page, "button").filter({ hasText: "Make C¹ at p3" }).click();
     await on(page, "button").filter({ hasText: "Make C¹ at p2" }).click();
     expect(await status.evaluateAll((li) => li.map((l) => l.getAttribute("data-continuity")))).toEqual(["C1", "C1"]);
@@ -53,7 +53,7 @@ describe("Piece-wise Polynomials and its picture", () => {
     const after = await rows();
     expect(after.slice(0, 2)).toEqual(["equal", "equal"]);
     expect(after[2]).not.toBe("jumps by -25.200");
-    expect(page.url()).toMatch(/\?v=/);
+    await expect.poll(() => page.url()).toMatch(/\?v=/);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -89,7 +89,7 @@ describe("Defect", () => {
         expect(left).toBe(right);
       }
     }
-    expect(page.url()).toMatch(/\?d=3$/);
+    await expect.poll(() => page.url()).toMatch(/\?d=3$/);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -182,7 +182,7 @@ describe("Pictorially, a larger example", () => {
     const label = (await on(page, ".column-figure svg.figure").first().getAttribute("aria-label"))!;
     const gap = Number(/at most (\S+)\.$/.exec(label)![1]);
     expect(gap).toBeLessThan(1e-12);
-    expect(page.url()).toMatch(/\?ins=3$/);
+    await expect.poll(() => page.url()).toMatch(/\?ins=3$/);
     // The end of the domain is already there D times: the kernel refuses, in words.
     await page.mouse.click(box.x + 1, box.y + box.height / 2);
     expect(await on(page, ".knot-message").innerText()).toBe(

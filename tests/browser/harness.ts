@@ -1,7 +1,7 @@
 import { mkdirSync } from "node:fs";
 import { resolve } from "node:path";
-import { chromium, type Browser, type BrowserContextOptions, type Page } from "playwright-core";
-import { afterAll, beforeAll, inject } from "vitest";
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from "playwright-core";
+import { afterAll, afterEach, beforeAll, inject } from "vitest";
 
 /** Where the tests save screenshots of what they saw (not committed: look at them). */
 export const SHOTS = resolve(process.env.TEST_OUT ?? resolve(import.meta.dirname, "../.."), "test-results/screenshots");
@@ -17,12 +17,22 @@ export interface Opened {
 
 let browser: Browser;
 
-/** Connects this test file to the shared Chromium. */
+/**
+ * Connects this test file to the shared Chromium. Each `open` makes a browser context of its own;
+ * every context a test opened is closed after it, passed or failed (closing one in the test too is
+ * harmless).
+ */
 export function useBrowser(): {
   open: (url: string, options?: BrowserContextOptions & { motion?: boolean; ready?: string }) => Promise<Opened>;
 } {
+  const contexts = new Set<BrowserContext>();
   beforeAll(async () => {
     browser = await chromium.connect(inject("wsEndpoint"));
+  });
+  afterEach(async () => {
+    const closing = [...contexts];
+    contexts.clear();
+    await Promise.all(closing.map((c) => c.close()));
   });
   afterAll(async () => {
     await browser?.close();
@@ -35,6 +45,8 @@ export function useBrowser(): {
         reducedMotion: motion ? "no-preference" : "reduce",
         ...contextOptions,
       });
+      contexts.add(context);
+      context.on("close", () => contexts.delete(context));
       const page = await context.newPage();
       const errors: string[] = [];
       page.on("console", (m) => {

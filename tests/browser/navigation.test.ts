@@ -22,7 +22,7 @@ describe("the deck in a real browser, served from a sub-path", () => {
       for (let step = 0; step <= slide.steps; step++) {
         const now = await onScreen(page);
         expect(now).toEqual({ title: slide.title, slide: i + 1, step });
-        expect(page.url()).toMatch(new RegExp(`#/${i + 1}${step > 0 ? `/${step}` : ""}$`));
+        await expect.poll(() => page.url()).toMatch(new RegExp(`#/${i + 1}${step > 0 ? `/${step}` : ""}$`));
         seen.push(`${now.slide}/${now.step}`);
         await page.keyboard.press(step % 2 === 0 ? "ArrowRight" : "Space");
       }
@@ -71,8 +71,8 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.mouse.down();
     await page.mouse.move(box.x + 20, box.y - 60, { steps: 3 });
     await page.mouse.up();
+    await expect.poll(() => page.url()).toMatch(/\?p=.*&moved=1$/);
     const [before, path, link] = [await handles(), await curve(), page.url()];
-    expect(link).toMatch(/\?p=.*&moved=1$/);
     // Away and back, and from the link in a fresh page: the same points and curve.
     await page.locator("section.slide:not([hidden]) h2").focus();
     await page.keyboard.press("ArrowLeft");
@@ -96,7 +96,7 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.evaluate((kv) => (location.hash = `#/${kv}/3`), KV);
     await expect.poll(label).toMatch(/\[0, 0, 0, 2, 4, 4, 4\]/);
     expect(await onScreen(page)).toMatchObject({ slide: KV, step: 3 });
-    expect(page.url()).toMatch(new RegExp(`#/${KV}/3$`));
+    await expect.poll(() => page.url()).toMatch(new RegExp(`#/${KV}/3$`));
     await page.context().close();
   });
 
@@ -127,12 +127,13 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.keyboard.press("ArrowRight");
     expect(await page.evaluate(() => history.length)).toBe(length);
     await page.keyboard.press("End");
+    await expect.poll(() => page.evaluate(() => history.length)).toBe(length + 1);
     const last = (await onScreen(page)).slide;
     expect(last).toBe((await deckShape(page)).length);
     await page.goBack();
-    expect(await onScreen(page)).toMatchObject({ slide: 2, step: 2 });
+    await expect.poll(() => onScreen(page)).toMatchObject({ slide: 2, step: 2 });
     await page.goForward();
-    expect(await onScreen(page)).toMatchObject({ slide: last, step: 0 });
+    await expect.poll(() => onScreen(page)).toMatchObject({ slide: last, step: 0 });
     await page.context().close();
   });
 
@@ -143,7 +144,7 @@ describe("the deck in a real browser, served from a sub-path", () => {
       .poll(() => page.locator(".toast").innerText())
       .toMatch(/There is no slide 99: the deck has slides 1 to \d+\. Showing slide 2 instead\./);
     expect(await onScreen(page)).toMatchObject({ slide: 2, step: 1 });
-    expect(page.url()).toMatch(/#\/2\/1$/);
+    await expect.poll(() => page.url()).toMatch(/#\/2\/1$/);
     await page.evaluate(() => (location.hash = "#/2/77"));
     await expect
       .poll(() => page.locator(".toast").innerText())

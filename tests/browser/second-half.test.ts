@@ -22,7 +22,7 @@ describe("Greville Abscissa and the de Casteljau procedure", () => {
     await on(page, ".t-slider input").fill("4");
     expect(await on(page, "path.basis").count()).toBe(5);
     expect(await on(page, ".caption").first().innerText()).toMatch(/are \{0, 1\/4, 1\/2, 3\/4, 1\}: exactly i\/n/);
-    expect(page.url()).toMatch(/\?n=4$/);
+    await expect.poll(() => page.url()).toMatch(/\?n=4$/);
     expect(errors).toEqual([]);
     await page.context().close();
     const bad = await open(url("Greville Abscissa", "/1?n=9"));
@@ -41,7 +41,7 @@ describe("Greville Abscissa and the de Casteljau procedure", () => {
     await page.goto(url("The de Casteljau procedure", "/1?t=5"));
     await expect.poll(() => page.locator(".toast").innerText()).toMatch(/must be a number from 0 to 1/);
     // The refused parameter leaves the address; what is on screen stays.
-    expect(page.url()).toMatch(/#\/14\/1\?t=0.5$/);
+    await expect.poll(() => page.url()).toMatch(/#\/14\/1\?t=0.5$/);
     await page.context().close();
   });
 
@@ -84,7 +84,7 @@ describe("The General Case and The Control Polygon", () => {
     expect(await plane.getAttribute("aria-label")).toMatch(
       /^The same knot vector O with 5 control points in the plane/,
     );
-    expect(page.url()).toMatch(/plane=/);
+    await expect.poll(() => page.url()).toMatch(/plane=/);
     await page.context().close();
   });
 });

@@ -1,14 +1,16 @@
 /**
  * Global set-up of the browser tests: builds the deck twice (a static folder, and the single
  * HTML file), serves the folder under a sub-path from two origins (two ports, for the embedding
- * tests) and starts one headless Chromium that every test file connects to.
+ * tests) and starts one headless Chromium that every test file connects to: CHROMIUM_PATH if set,
+ * else the Chromium of @sparticuz/chromium (Linux x64), else an installed Chrome, Edge or Chromium.
  */
 import { createServer, type Server } from "node:http";
 import { readFile, rm, stat } from "node:fs/promises";
 import { extname, join, normalize, resolve } from "node:path";
 import { build } from "vite";
-import { chromium, type BrowserServer } from "playwright-core";
+import { chromium, type BrowserServer, type LaunchOptions } from "playwright-core";
 import type { TestProject } from "vitest/node";
+import { browserCandidates, describeCandidate, noBrowserMessage, type Candidate } from "./browsers.js";
 
 declare module "vitest" {
   export interface ProvidedContext {
@@ -71,13 +73,6 @@ async function serve(dir: string, prefix: string): Promise<{ server: Server; ori
   return { server, origin: `http://127.0.0.1:${address.port}` };
 }
 
-/** The Chromium to test with: CHROMIUM_PATH if set, else the one the npm package @sparticuz/chromium ships. */
-export async function chromiumPath(): Promise<string> {
-  if (process.env.CHROMIUM_PATH) return process.env.CHROMIUM_PATH;
-  const sparticuz = (await import("@sparticuz/chromium")).default;
-  return sparticuz.executablePath();
-}
-
 export const CHROMIUM_ARGS = [
   "--no-sandbox",
   "--disable-gpu",
@@ -89,34 +84,85 @@ export const CHROMIUM_ARGS = [
   "--font-render-hinting=none",
 ];
 
+type Launch = Pick<LaunchOptions, "executablePath" | "channel" | "args" | "headless" | "timeout">;
+
+/** Where a candidate's browser is, as launch options. */
+async function target(candidate: Candidate): Promise<Launch> {
+  switch (candidate.kind) {
+    case "path":
+      return { executablePath: candidate.path };
+    case "channel":
+      return { channel: candidate.channel };
+    case "sparticuz": {
+      const sparticuz = (await import("@sparticuz/chromium")).default;
+      return { executablePath: await sparticuz.executablePath() };
+    }
+  }
+}
+
+/**
+ * Starts the first browser that launches, in the order of browserCandidates (browsers.ts), with
+ * `launch` (playwright-core's chromium.launch or chromium.launchServer); says in one message what
+ * was tried if none does.
+ */
+export async function launchChromium<T>(
+  launch: (options: Launch) => Promise<T>,
+): Promise<{ browser: T; used: string }> {
+  const tried: { candidate: Candidate; error: string }[] = [];
+  for (const candidate of browserCandidates(process.env, process.platform, process.arch)) {
+    try {
+      const options = await target(candidate);
+      const browser = await launch({ ...options, args: CHROMIUM_ARGS, headless: true, timeout: 60_000 });
+      return { browser, used: describeCandidate(candidate) };
+    } catch (e) {
+      tried.push({ candidate, error: e instanceof Error ? e.message : String(e) });
+    }
+  }
+  throw new Error(noBrowserMessage(tried));
+}
+
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   // Screenshots of this run only.
   await rm(resolve(OUT, "test-results/screenshots"), { recursive: true, force: true });
   const quiet = { root, logLevel: "warn" as const, configFile: resolve(root, "vite.config.ts") };
-  await build({ ...quiet, mode: "production", build: { outDir: resolve(OUT, "dist"), emptyOutDir: true } });
-  await build({ ...quiet, mode: "single", build: { outDir: resolve(OUT, "dist-single"), emptyOutDir: true } });
+  // A test build: KaTeX throws on a TeX error (src/figures/math.ts), so a typo fails a test.
+  const strictTex = { "import.meta.env.VITE_TEX_STRICT": JSON.stringify("1") };
+  await build({
+    ...quiet,
+    mode: "production",
+    define: strictTex,
+    build: { outDir: resolve(OUT, "dist"), emptyOutDir: true },
+  });
+  await build({
+    ...quiet,
+    mode: "single",
+    define: strictTex,
+    build: { outDir: resolve(OUT, "dist-single"), emptyOutDir: true },
+  });
   const dist = resolve(OUT, "dist");
   const deck = await serve(dist, SUB_PATH);
   const host = await serve(dist, "/");
-  let browser: BrowserServer;
+  let browser: BrowserServer | undefined;
   try {
-    browser = await chromium.launchServer({
-      executablePath: await chromiumPath(),
-      args: CHROMIUM_ARGS,
-      headless: true,
-    });
+    const started = await launchChromium((options) => chromium.launchServer(options));
+    browser = started.browser;
+    const probe = await chromium.connect(browser.wsEndpoint());
+    console.log(`Browser tests: ${started.used}, version ${probe.version()}.`);
+    await probe.close();
   } catch (e) {
+    await browser?.close();
     deck.server.close();
     host.server.close();
-    throw new Error(`Chromium did not start (set CHROMIUM_PATH to use another one): ${String(e)}`);
+    throw e;
   }
-  project.provide("wsEndpoint", browser.wsEndpoint());
+  const server: BrowserServer = browser;
+  project.provide("wsEndpoint", server.wsEndpoint());
   project.provide("deckOrigin", deck.origin);
   project.provide("hostOrigin", host.origin);
   project.provide("subPath", SUB_PATH);
   project.provide("singleFile", resolve(OUT, "dist-single/index.html"));
   return async () => {
-    await browser.close();
+    await server.close();
     deck.server.close();
     host.server.close();
   };

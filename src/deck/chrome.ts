@@ -1,0 +1,185 @@
+/**
+ * The deck's chrome: the lecture's bar (title, contents, N / M, Go Back, Full Screen, help), its
+ * dialogs (contents with a filter, go to, keys), the message toast and the screen-reader
+ * announcer. It shows what it is told and reports what the reader asks for; it decides nothing.
+ */
+import { KEY_HELP } from "./keys.js";
+
+export interface ChromeActions {
+  goTo(slide: number): void;
+  next(): void;
+  previous(): void;
+  back(): void;
+  fullscreen(): void;
+}
+
+export interface Chrome {
+  /** The 16:9 stage the slides are mounted on, and the viewport it is scaled into. */
+  readonly stage: HTMLElement;
+  readonly viewport: HTMLElement;
+  /** Shows where the deck is. */
+  update(slide: number, canGoBack: boolean): void;
+  /** A message for the reader, until it is dismissed, replaced or a valid state follows. */
+  message(text: string): void;
+  clearMessage(): void;
+  announce(text: string): void;
+  openContents(): void;
+  openGoto(): void;
+  openHelp(): void;
+  closeDialogs(): void;
+  dialogOpen(): boolean;
+}
+
+const MESSAGE_MS = 7000;
+
+export function createChrome(
+  host: HTMLElement,
+  slides: readonly { title: string; steps: readonly string[] }[],
+  on: ChromeActions,
+): Chrome {
+  const total = slides.length;
+  const keys = KEY_HELP.map(([k, v]) => `<tr><th scope="row"><kbd>${k}</kbd></th><td>${v}</td></tr>`).join("");
+  host.innerHTML = `
+    <header class="bar" role="navigation" aria-label="Deck">
+      <button type="button" class="nav-title" title="Title page">B-Splines</button>
+      <button type="button" class="nav-contents" aria-haspopup="dialog" title="Contents (O)">Contents</button>
+      <button type="button" class="nav-previous" aria-label="Previous (←)">◀</button>
+      <span class="nav-page" aria-live="off"></span>
+      <button type="button" class="nav-next" aria-label="Next (→)">▶</button>
+      <button type="button" class="nav-back" title="Go back to the slide you saw before">Go Back</button>
+      <button type="button" class="nav-fullscreen" title="Full screen (F)">Full Screen</button>
+      <button type="button" class="nav-help" aria-haspopup="dialog" title="Keys (?)">?</button>
+    </header>
+    <main class="viewport"><div class="stage"></div></main>
+    <div class="announcer visually-hidden" aria-live="polite" aria-atomic="true"></div>
+    <div class="toast" role="alert" hidden></div>
+    <dialog class="contents-dialog" aria-labelledby="contents-title">
+      <h2 id="contents-title">Contents</h2>
+      <label class="contents-hint" for="contents-filter">Type to filter, Enter to go</label>
+      <input id="contents-filter" type="search" autocomplete="off">
+      <ol class="contents-list"></ol>
+      <button type="button" class="dialog-close">Close</button>
+    </dialog>
+    <dialog class="help-dialog" aria-labelledby="help-title">
+      <h2 id="help-title">Keys</h2>
+      <table class="help-keys"><tbody>${keys}</tbody></table>
+      <p>On a touch screen, swipe left or right (not on a figure you drag).
+        The address bar always links to this slide and step.</p>
+      <button type="button" class="dialog-close">Close</button>
+    </dialog>
+    <dialog class="goto-dialog" aria-labelledby="goto-title">
+      <form method="dialog" novalidate>
+        <h2 id="goto-title">Go to slide</h2>
+        <label for="goto-number">Slide number (1 to ${total})</label>
+        <input id="goto-number" type="number" min="1" max="${total}" step="1" required>
+        <p class="goto-message" role="status"></p>
+        <button type="submit">Go</button> <button type="button" class="dialog-close">Cancel</button>
+      </form>
+    </dialog>`;
+  const $ = <T extends Element>(sel: string) => host.querySelector<T>(sel)!;
+  const contents = $<HTMLDialogElement>(".contents-dialog");
+  const help = $<HTMLDialogElement>(".help-dialog");
+  const gotoDialog = $<HTMLDialogElement>(".goto-dialog");
+  const gotoInput = $<HTMLInputElement>("#goto-number");
+  const gotoMessage = $<HTMLParagraphElement>(".goto-message");
+  const toast = $<HTMLDivElement>(".toast");
+  const announcer = $<HTMLDivElement>(".announcer");
+  const list = $<HTMLOListElement>(".contents-list");
+  const filter = $<HTMLInputElement>("#contents-filter");
+  let current = 1;
+
+  slides.forEach(({ title, steps }, i) => {
+    const li = document.createElement("li");
+    const b = document.createElement("button");
+    b.type = "button";
+    b.textContent = title;
+    b.dataset.slide = String(i + 1);
+    b.dataset.steps = String(steps.length);
+    b.addEventListener("click", () => {
+      contents.close();
+      on.goTo(i + 1);
+    });
+    li.append(b);
+    list.append(li);
+  });
+  const items = () => [...list.querySelectorAll<HTMLButtonElement>("button")];
+  filter.addEventListener("input", () => {
+    const q = filter.value.trim().toLowerCase();
+    for (const b of items()) {
+      b.closest("li")!.hidden = q !== "" && !b.textContent.toLowerCase().includes(q) && b.dataset.slide !== q;
+    }
+  });
+  filter.addEventListener("keydown", (e) => {
+    if (e.key !== "Enter") return;
+    e.preventDefault();
+    items()
+      .find((b) => !b.closest("li")!.hidden)
+      ?.click();
+  });
+  host.querySelectorAll<HTMLButtonElement>(".dialog-close").forEach((b) => {
+    b.addEventListener("click", () => b.closest("dialog")!.close());
+  });
+  gotoDialog.querySelector("form")!.addEventListener("submit", (e) => {
+    const n = Number(gotoInput.value);
+    if (!Number.isInteger(n) || n < 1 || n > total) {
+      e.preventDefault();
+      gotoMessage.textContent = `There is no slide "${gotoInput.value}": type a number from 1 to ${total}.`;
+      return;
+    }
+    on.goTo(n);
+  });
+  $(".nav-title").addEventListener("click", () => on.goTo(1));
+  $(".nav-contents").addEventListener("click", () => chrome.openContents());
+  $(".nav-previous").addEventListener("click", () => on.previous());
+  $(".nav-next").addEventListener("click", () => on.next());
+  $(".nav-back").addEventListener("click", () => on.back());
+  $(".nav-fullscreen").addEventListener("click", () => on.fullscreen());
+  $(".nav-help").addEventListener("click", () => chrome.openHelp());
+
+  let toastTimer: ReturnType<typeof setTimeout> | undefined;
+  const chrome: Chrome = {
+    stage: $<HTMLElement>(".stage"),
+    viewport: $<HTMLElement>(".viewport"),
+    update(slide, canGoBack) {
+      current = slide;
+      $<HTMLSpanElement>(".nav-page").textContent = `${slide} / ${total}`;
+      $<HTMLButtonElement>(".nav-back").disabled = !canGoBack;
+    },
+    message(text) {
+      toast.textContent = text;
+      toast.hidden = false;
+      if (toastTimer !== undefined) clearTimeout(toastTimer);
+      toastTimer = setTimeout(() => chrome.clearMessage(), MESSAGE_MS);
+    },
+    clearMessage() {
+      toast.hidden = true;
+      toast.textContent = "";
+    },
+    announce(text) {
+      announcer.textContent = "";
+      // A fresh text node each time, so that the same words are announced again.
+      requestAnimationFrame(() => (announcer.textContent = text));
+    },
+    openContents() {
+      filter.value = "";
+      filter.dispatchEvent(new Event("input"));
+      contents.showModal();
+      for (const b of items()) {
+        if (b.dataset.slide === String(current)) b.setAttribute("aria-current", "page");
+        else b.removeAttribute("aria-current");
+      }
+      filter.focus();
+    },
+    openGoto() {
+      gotoInput.value = "";
+      gotoMessage.textContent = "";
+      gotoDialog.showModal();
+    },
+    openHelp: () => help.showModal(),
+    closeDialogs() {
+      for (const d of [contents, help, gotoDialog]) if (d.open) d.close();
+    },
+    dialogOpen: () => host.querySelector("dialog[open]") !== null,
+  };
+  return chrome;
+}
