@@ -29,7 +29,8 @@ export function deCasteljau(points: readonly Point[], s: number): DeCasteljau {
     if (!isListLike(p) || p.length !== dim || dim === 0) {
       throw new SplineError(
         "point-dimension",
-        `All control points must have the same number of coordinates: point 1 has ${dim}, point ${i + 1} has ${isListLike(p) ? p.length : 0}.`,
+        "All control points must have the same number of coordinates: " +
+          `point 1 has ${dim}, point ${i + 1} has ${isListLike(p) ? p.length : 0}.`,
       );
     }
     Array.from(p as ArrayLike<unknown>).forEach((x, c) => {

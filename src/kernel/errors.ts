@@ -1,18 +1,6 @@
-import type { KnotProblem } from "./knots.js";
+import type { KnotProblem, SplineErrorCode, SplineProblem } from "./problems.js";
 
-/** Machine-readable reasons why the kernel refused a request. */
-export type SplineErrorCode =
-  | "invalid-knots"
-  | "invalid-degree"
-  | "invalid-spline"
-  | "point-count"
-  | "point-dimension"
-  | "point-not-finite"
-  | "parameter-not-finite"
-  | "parameter-out-of-domain"
-  | "multiplicity-full"
-  | "invalid-order"
-  | "no-points";
+export type { SplineErrorCode } from "./problems.js";
 
 /** Every refusal of the kernel: a clear message for a person, a `code` for a program. */
 export class SplineError extends Error {
@@ -26,4 +14,9 @@ export class SplineError extends Error {
     this.code = code;
     this.problems = problems;
   }
+}
+
+/** The SplineError that refuses a request for `problem`: its code, its message, its knot problems. */
+export function refusal(problem: SplineProblem): SplineError {
+  return new SplineError(problem.code, problem.message, problem.knotProblems ?? []);
 }

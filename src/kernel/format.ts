@@ -31,6 +31,15 @@ function describeValue(x: unknown): string {
     if (typeof x === "symbol") return "a symbol";
     return JSON.stringify(x) ?? "an object";
   } catch {
-    return Array.isArray(x) ? "a list" : "an object";
+    return isArray(x) ? "a list" : "an object";
+  }
+}
+
+/** Array.isArray, but false for a revoked Proxy, on which Array.isArray throws. */
+function isArray(x: unknown): boolean {
+  try {
+    return Array.isArray(x);
+  } catch {
+    return false;
   }
 }

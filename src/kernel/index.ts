@@ -3,8 +3,10 @@
  * D, n = m - D + 1 control points). No DOM, no D3, no KaTeX. This file is its public surface.
  */
 export type { Point, Spline } from "./types.js";
-export { SplineError, type SplineErrorCode } from "./errors.js";
-export { checkKnots, knotRuns, multiplicity, type KnotProblem, type KnotProblemCode, type KnotRun } from "./knots.js";
+export { SplineError } from "./errors.js";
+export type { KnotProblem, KnotProblemCode, SplineErrorCode, SplineProblem } from "./problems.js";
+export { checkKnots, knotRuns, multiplicity, type KnotRun } from "./knots.js";
+export { checkSpline, checkParameter } from "./prepared.js";
 export { breakpoints, distinctKnots, type Breakpoint } from "./breakpoints.js";
 export {
   dimension,
@@ -17,7 +19,7 @@ export {
 } from "./dimension.js";
 export { greville } from "./greville.js";
 export { support } from "./support.js";
-export { insertKnot, type Insertion, type InsertionWeight } from "./insert.js";
+export { insertKnot, checkInsertion, type Insertion, type InsertionWeight } from "./insert.js";
 export { evaluate } from "./evaluate.js";
 export { evaluateMany } from "./evaluateMany.js";
 export { evaluateByInsertion, type InsertionEvaluation } from "./evaluateByInsertion.js";

@@ -1,8 +1,9 @@
-import { SplineError } from "./errors.js";
+import { refusal } from "./errors.js";
 import { formatNumber as fmt, formatTimes } from "./format.js";
 import { grevilleUnchecked } from "./greville.js";
 import { multiplicity } from "./knots.js";
-import { assertParameter, findSpan, prepare, pointAt } from "./prepared.js";
+import { examine, findSpan, guarded, parameterProblem, prepare, pointAt, type KnotFrame } from "./prepared.js";
+import type { SplineProblem } from "./problems.js";
 import type { Point, Spline } from "./types.js";
 
 /**
@@ -40,6 +41,9 @@ export interface Insertion {
   changed: [number, number] | null;
 }
 
+/** How the messages about t name it. */
+const NEW_KNOT = "of the new knot";
+
 /**
  * Inserts the knot t once, as the lecture does: compute Gr of the new knot vector (one more
  * abscissa), write each new abscissa as a convex combination of two adjacent old ones, and apply
@@ -48,16 +52,10 @@ export interface Insertion {
  */
 export function insertKnot(spline: Spline, t: number): Insertion {
   const prep = prepare(spline);
-  assertParameter(prep, t, "of the new knot");
+  const problem = insertionProblem(prep, t);
+  if (problem !== null) throw refusal(problem);
   const { degree: p, n, dim, U, P } = prep;
   const before = multiplicity(spline.knots, t);
-  if (before >= p) {
-    const where = t === prep.a || t === prep.b ? "an end of the domain" : "already a knot";
-    throw new SplineError(
-      "multiplicity-full",
-      `${fmt(t)} is ${where} and occurs ${formatTimes(before)}, the most a degree-${p} knot vector allows; it cannot be inserted again.`,
-    );
-  }
   const k = findSpan(prep, t);
   const knots = [...spline.knots];
   knots.splice(k, 0, t);
@@ -100,5 +98,35 @@ export function insertKnot(spline: Spline, t: number): Insertion {
     grevilleAfter,
     weights,
     changed: first < 0 ? null : [first, last],
+  };
+}
+
+/**
+ * Everything wrong with `spline` and t for `insertKnot(spline, t)`: [] exactly when it succeeds,
+ * otherwise the first problem is the one it throws. t must be a finite number in the domain that
+ * occurs fewer than D times. It never throws, whatever it is given.
+ */
+export function checkInsertion(spline: unknown, t: unknown): SplineProblem[] {
+  return guarded(() => {
+    const { problems, frame } = examine(spline);
+    const problem = frame === null ? parameterProblem(null, t, NEW_KNOT) : insertionProblem(frame, t);
+    return problem === null ? [...problems] : [...problems, problem];
+  });
+}
+
+/** Why t cannot be inserted into a knot vector with this frame, or null when it can. */
+function insertionProblem(frame: KnotFrame, t: unknown): SplineProblem | null {
+  const problem = parameterProblem(frame, t, NEW_KNOT);
+  if (problem !== null || typeof t !== "number") return problem;
+  const { degree: D, knots, a, b } = frame;
+  const before = multiplicity(knots, t);
+  if (before < D) return null;
+  const where = t === a || t === b ? "an end of the domain" : "already a knot";
+  return {
+    code: "multiplicity-full",
+    index: null,
+    message:
+      `${fmt(t)} is ${where} and occurs ${formatTimes(before)}, ` +
+      `the most a degree-${D} knot vector allows; it cannot be inserted again.`,
   };
 }

@@ -1,29 +1,9 @@
-import { SplineError } from "./errors.js";
+import { refusal } from "./errors.js";
 import { isListLike } from "./util.js";
 import { formatNumber as fmt, formatTimes } from "./format.js";
+import type { KnotProblem, SplineProblem } from "./problems.js";
 
-/** Machine-readable kinds of problem that `checkKnots` reports. */
-export type KnotProblemCode =
-  | "not-a-list"
-  | "invalid-degree"
-  | "empty"
-  | "not-a-number"
-  | "not-finite"
-  | "decreasing"
-  | "too-many"
-  | "start-multiplicity"
-  | "end-multiplicity"
-  | "empty-domain"
-  | "unreadable";
-
-/** One thing wrong with a knot vector. */
-export interface KnotProblem {
-  code: KnotProblemCode;
-  /** The 0-based position in the knot vector where it applies; null when it concerns the whole. */
-  index: number | null;
-  /** What is wrong, in words a student can act on. Knot positions are counted from 1, as b_1..b_m. */
-  message: string;
-}
+export type { KnotProblem, KnotProblemCode } from "./problems.js";
 
 /** A run of equal knots: its value, where it starts (0-based) and how often it occurs. */
 export interface KnotRun {
@@ -106,7 +86,9 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
       problems.push({
         code: "too-many",
         index: run.index,
-        message: `Knot ${run.index + 1} (${fmt(run.value)}) occurs ${run.multiplicity} times; a degree-${D} knot vector allows at most ${D}.`,
+        message:
+          `Knot ${run.index + 1} (${fmt(run.value)}) occurs ${run.multiplicity} times; ` +
+          `a degree-${D} knot vector allows at most ${D}.`,
       });
     }
   }
@@ -114,7 +96,9 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
     problems.push({
       code: "empty-domain",
       index: null,
-      message: `All knots are equal (${fmt(runs[0]!.value)}), so the spline would live on an empty interval; the last knot must be larger than the first.`,
+      message:
+        `All knots are equal (${fmt(runs[0]!.value)}), so the spline would live on an empty interval; ` +
+        "the last knot must be larger than the first.",
     });
     return problems;
   }
@@ -124,14 +108,18 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
     problems.push({
       code: "start-multiplicity",
       index: 0,
-      message: `The first knot (${fmt(first.value)}) occurs ${formatTimes(first.multiplicity)}; a degree-${D} knot vector starts with it exactly ${D} times.`,
+      message:
+        `The first knot (${fmt(first.value)}) occurs ${formatTimes(first.multiplicity)}; ` +
+        `a degree-${D} knot vector starts with it exactly ${D} times.`,
     });
   }
   if (last.multiplicity < D) {
     problems.push({
       code: "end-multiplicity",
       index: last.index,
-      message: `The last knot (${fmt(last.value)}) occurs ${formatTimes(last.multiplicity)}; a degree-${D} knot vector ends with it exactly ${D} times.`,
+      message:
+        `The last knot (${fmt(last.value)}) occurs ${formatTimes(last.multiplicity)}; ` +
+        `a degree-${D} knot vector ends with it exactly ${D} times.`,
     });
   }
   return problems;
@@ -141,13 +129,19 @@ function isFiniteNumber(x: unknown): x is number {
   return typeof x === "number" && Number.isFinite(x);
 }
 
+/**
+ * What `checkKnots` found, as one problem of a spline: "invalid-degree" when only the degree is
+ * wrong, else "invalid-knots"; its message is every knot problem's message in order.
+ */
+export function knotsProblem(problems: readonly KnotProblem[]): SplineProblem {
+  const code = problems.every((p) => p.code === "invalid-degree") ? "invalid-degree" : "invalid-knots";
+  return { code, index: null, message: problems.map((p) => p.message).join(" "), knotProblems: problems };
+}
+
 /** Throws a SplineError listing every problem unless `knots` is a valid degree-`degree` knot vector. */
 export function assertKnots(knots: readonly number[], degree: number): void {
   const problems = checkKnots(knots, degree);
-  if (problems.length > 0) {
-    const code = problems.every((p) => p.code === "invalid-degree") ? "invalid-degree" : "invalid-knots";
-    throw new SplineError(code, problems.map((p) => p.message).join(" "), problems);
-  }
+  if (problems.length > 0) throw refusal(knotsProblem(problems));
 }
 
 /** The runs of equal values of a sorted knot vector, in order. */
