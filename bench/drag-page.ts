@@ -51,6 +51,6 @@ curve.draw(spline());
 polygon.draw(points);
 Object.assign(window, {
   __dragTimes: times,
-  __samples: curve.paths().reduce((n, d) => n + (d.match(/[ML]/g)?.length ?? 0), 0),
+  __samples: curve.paths().reduce((n, d) => n + (d.match(/[MLQC]/g)?.length ?? 0), 0),
 });
 document.body.dataset.ready = "true";

@@ -1,24 +1,33 @@
 import type { ScaleLinear } from "d3-scale";
 import { basis } from "../kernel/index.js";
-import { r2, type G } from "./frame.js";
-import { pieceColour } from "./palette.js";
+import type { G } from "./frame.js";
+import { polylinePath } from "./paths.js";
+import { classesOf, strokeOf, type PieceStyle } from "./pieceStyle.js";
+
+export interface BasisGraphOptions extends PieceStyle {
+  x: ScaleLinear<number, number>;
+  y: ScaleLinear<number, number>;
+  samples?: number;
+  /** Draw their sum too (a dashed line at 1). */
+  sum?: boolean;
+  onFocus?(i: number | null): void;
+}
+
+export interface BasisGraphDraw extends PieceStyle {
+  /** Show the sum (drawn when the option sum is set) or hide it: its visibility attribute. */
+  showSum?: boolean;
+}
 
 /**
- * All basis functions of a knot vector, each its own colour, sampled with the kernel's `basis`;
- * optionally their sum, which is 1 everywhere. With onFocus, each can be pointed at or focused
- * (Tab), and onFocus(i) is called, onFocus(null) when it is left.
+ * All basis functions of a knot vector, each its own colour (or as colourOf says), sampled with
+ * the kernel's `basis`; optionally their sum, which is 1 everywhere. With onFocus, each can be
+ * pointed at or focused (Tab), and onFocus(i) is called, onFocus(null) when it is left.
  */
 export function basisGraph(
   g: G,
-  o: {
-    x: ScaleLinear<number, number>;
-    y: ScaleLinear<number, number>;
-    samples?: number;
-    sum?: boolean;
-    onFocus?(i: number | null): void;
-  },
+  o: BasisGraphOptions,
 ): {
-  draw(knots: readonly number[], degree: number): { values: number[][]; ts: number[] };
+  draw(knots: readonly number[], degree: number, style?: BasisGraphDraw): { values: number[][]; ts: number[] };
   highlight(i: number | null): void;
 } {
   const paths = g.append("g").attr("class", "basis-paths");
@@ -26,7 +35,8 @@ export function basisGraph(
   if (o.onFocus !== undefined) g.node()?.ownerSVGElement?.setAttribute("role", "group");
   const sumPath = g.append("path").attr("class", "basis-sum");
   return {
-    draw(knots, degree) {
+    draw(knots, degree, override) {
+      const style: BasisGraphDraw = override === undefined ? o : { ...o, ...override };
       const a = knots[0]!;
       const b = knots[knots.length - 1]!;
       const count = o.samples ?? 200;
@@ -35,13 +45,17 @@ export function basisGraph(
       const n = values[0]!.length;
       const lines = Array.from({ length: n }, (_, i) => ({
         i,
-        d: ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(o.x(t))},${r2(o.y(values[k]![i]!))}`).join(""),
+        d: polylinePath(
+          ts.length,
+          (k) => o.x(ts[k]!),
+          (k) => o.y(values[k]![i]!),
+        ),
       }));
       paths
         .selectAll<SVGPathElement, (typeof lines)[number]>("path")
         .data(lines)
         .join((enter) => {
-          const e = enter.append("path").attr("class", "basis");
+          const e = enter.append("path").attr("class", (l) => classesOf("basis", style, l.i));
           if (o.onFocus === undefined) return e;
           return e
             .attr("tabindex", 0)
@@ -50,16 +64,25 @@ export function basisGraph(
             .on("mouseenter focus", (_e, l) => o.onFocus?.(l.i))
             .on("mouseleave blur", () => o.onFocus?.(null));
         })
-        .attr("stroke", (l) => pieceColour(l.i))
+        .each(function (l) {
+          // The style's classes, leaving focus and dim (set by highlight) alone.
+          if (style.classOf === undefined) return;
+          const keep = ["focus", "dim"].filter((c) => this.classList.contains(c));
+          this.setAttribute("class", [classesOf("basis", style, l.i), ...keep].join(" "));
+        })
+        .attr("stroke", (l) => strokeOf(style, l.i))
         .attr("d", (l) => l.d);
       sumPath.attr(
         "d",
         o.sum === true
-          ? ts
-              .map((t, k) => `${k === 0 ? "M" : "L"}${r2(o.x(t))},${r2(o.y(values[k]!.reduce((s, v) => s + v, 0)))}`)
-              .join("")
+          ? polylinePath(
+              ts.length,
+              (k) => o.x(ts[k]!),
+              (k) => o.y(values[k]!.reduce((s, v) => s + v, 0)),
+            )
           : null,
       );
+      if (style.showSum !== undefined) sumPath.attr("visibility", style.showSum ? "visible" : "hidden");
       return { values, ts };
     },
     highlight(i) {

@@ -1,10 +1,13 @@
 import type { ScaleLinear } from "d3-scale";
-import { distinctKnots, evaluateMany, support, type Spline } from "../kernel/index.js";
-import { r2, type G } from "./frame.js";
+import { distinctKnots, evaluateMany, support, toBezier, type Spline } from "../kernel/index.js";
+import type { G } from "./frame.js";
+import { bezierPath, polylinePath } from "./paths.js";
 
 /**
- * A spline curve drawn with evaluateMany, split into chunks of knot spans so that a redraw after
- * one control point moved recomputes only the chunks on that point's support.
+ * A plane spline curve, split into chunks of knot spans (one path each) so that a redraw after one
+ * control point moved rebuilds only the chunks on that point's support. Up to degree 3 each piece
+ * is drawn exactly, as the SVG Bézier segment the kernel's toBezier gives; above, it is sampled
+ * with evaluateMany.
  */
 export interface CurveLayer {
   /** Draws the whole curve. */
@@ -18,60 +21,75 @@ export interface CurveLayer {
 export interface CurveOptions {
   x: ScaleLinear<number, number>;
   y: ScaleLinear<number, number>;
-  /** Parameter samples per non-empty knot span. */
+  /** Parameter samples per non-empty knot span, for degrees above 3 (lower ones are drawn exactly). */
   samplesPerSpan?: number;
-  /** Knot spans per path element. */
-  spansPerChunk?: number;
   className?: string;
-  /** For the graph of a function: x is the parameter, y the value (points of dimension 1). */
-  graph?: boolean;
+}
+
+/** Knot spans per path element. */
+const CHUNK_SPANS = 16;
+
+interface Chunk {
+  /** Its parameter interval. */
+  from: number;
+  to: number;
+  /** Its first non-empty span, and how many it has. */
+  first: number;
+  spans: number;
+  /** Samples, for degrees above 3. */
+  ts: Float64Array | null;
+  out: Float64Array | null;
 }
 
 export function curveLayer(g: G, o: CurveOptions): CurveLayer {
   const samples = o.samplesPerSpan ?? 24;
-  const chunkSpans = o.spansPerChunk ?? 16;
-  let chunks: { from: number; to: number; ts: Float64Array; out: Float64Array }[] = [];
+  let chunks: Chunk[] = [];
 
   function layout(spline: Spline): void {
     const distinct = distinctKnots(spline.knots, spline.degree);
+    const sampled = spline.degree > 3;
     chunks = [];
-    for (let s = 0; s + 1 < distinct.length; s += chunkSpans) {
-      const from = distinct[s]!;
-      const to = distinct[Math.min(s + chunkSpans, distinct.length - 1)]!;
-      const spans = Math.min(chunkSpans, distinct.length - 1 - s);
-      const count = spans * samples + 1;
-      const ts = new Float64Array(count);
-      // Samples spread evenly over each span, knots included.
-      let k = 0;
-      for (let j = 0; j < spans; j++) {
-        const a = distinct[s + j]!;
-        const b = distinct[s + j + 1]!;
-        for (let i = 0; i < samples; i++) ts[k++] = a + ((b - a) * i) / samples;
+    for (let s = 0; s + 1 < distinct.length; s += CHUNK_SPANS) {
+      const spans = Math.min(CHUNK_SPANS, distinct.length - 1 - s);
+      const chunk: Chunk = { from: distinct[s]!, to: distinct[s + spans]!, first: s, spans, ts: null, out: null };
+      if (sampled) {
+        const count = spans * samples + 1;
+        const ts = new Float64Array(count);
+        // Samples spread evenly over each span, knots included.
+        let k = 0;
+        for (let j = 0; j < spans; j++) {
+          const a = distinct[s + j]!;
+          const b = distinct[s + j + 1]!;
+          for (let i = 0; i < samples; i++) ts[k++] = a + ((b - a) * i) / samples;
+        }
+        ts[k] = chunk.to;
+        chunk.ts = ts;
+        chunk.out = new Float64Array(count * 2);
       }
-      ts[k] = to;
-      chunks.push({ from, to, ts, out: new Float64Array(count * (o.graph === true ? 1 : 2)) });
+      chunks.push(chunk);
     }
   }
 
-  function pathOf(spline: Spline, c: (typeof chunks)[number]): string {
-    evaluateMany(spline, c.ts, c.out);
-    const n = c.ts.length;
-    const parts = new Array<string>(n);
-    for (let i = 0; i < n; i++) {
-      const px = o.graph === true ? o.x(c.ts[i]!) : o.x(c.out[2 * i]!);
-      const py = o.graph === true ? o.y(c.out[i]!) : o.y(c.out[2 * i + 1]!);
-      parts[i] = `${i === 0 ? "M" : "L"}${r2(px)},${r2(py)}`;
-    }
-    return parts.join("");
-  }
-
-  function render(spline: Spline, which: (c: (typeof chunks)[number]) => boolean): void {
+  function render(spline: Spline, which: (c: Chunk) => boolean): void {
     const sel = g
-      .selectAll<SVGPathElement, (typeof chunks)[number]>("path.curve")
+      .selectAll<SVGPathElement, Chunk>("path.curve")
       .data(chunks)
       .join("path")
-      .attr("class", `curve ${o.className ?? ""}`.trim());
-    sel.filter(which).attr("d", (c) => pathOf(spline, c));
+      .attr("class", `curve ${o.className ?? ""}`.trim())
+      .filter(which);
+    if (spline.degree <= 3) {
+      const pieces = toBezier(spline);
+      sel.attr("d", (c) => bezierPath(pieces.slice(c.first, c.first + c.spans), o.x, o.y));
+    } else {
+      sel.attr("d", (c) => {
+        const out = evaluateMany(spline, c.ts!, c.out!);
+        return polylinePath(
+          c.ts!.length,
+          (i) => o.x(out[2 * i]!),
+          (i) => o.y(out[2 * i + 1]!),
+        );
+      });
+    }
   }
 
   let shape = "";

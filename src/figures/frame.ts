@@ -11,6 +11,8 @@ export interface Frame {
   width: number;
   height: number;
   layer(name: string): G;
+  /** Shows or hides a layer (the class layer-hidden on its group: it stays in place, unseen and unfocusable). */
+  show(name: string, visible: boolean): void;
   /** Sets the figure's text alternative: what it shows now. */
   describe(text: string): void;
 }
@@ -24,8 +26,6 @@ export interface FrameOptions {
   label: string;
   /** Layers, back to front. */
   layers: readonly string[];
-  /** Keep one unit in x as long as one in y. */
-  equalAspect?: boolean;
 }
 
 export function frame(parent: HTMLElement, o: FrameOptions): Frame {
@@ -42,41 +42,27 @@ export function frame(parent: HTMLElement, o: FrameOptions): Frame {
   const y = scaleLinear()
     .domain(o.y)
     .range([o.height - m.bottom, m.top]);
-  if (o.equalAspect === true) fitEqual(x, y);
   const layers = new Map<string, G>();
   for (const name of o.layers) layers.set(name, svg.append("g").attr("class", `layer layer-${name}`));
+  const layer = (name: string): G => {
+    const g = layers.get(name);
+    if (g === undefined) throw new Error(`no layer ${name}`);
+    return g;
+  };
   return {
     svg,
     x,
     y,
     width: o.width,
     height: o.height,
-    layer(name) {
-      const g = layers.get(name);
-      if (g === undefined) throw new Error(`no layer ${name}`);
-      return g;
+    layer,
+    show(name, visible) {
+      layer(name).classed("layer-hidden", !visible);
     },
     describe(text) {
       svg.attr("aria-label", text);
     },
   };
-}
-
-/** Widens one domain so that a unit has the same length in pixels along both axes. */
-export function fitEqual(x: ScaleLinear<number, number>, y: ScaleLinear<number, number>): void {
-  const [x0, x1] = x.domain() as [number, number];
-  const [y0, y1] = y.domain() as [number, number];
-  const [r0, r1] = x.range() as [number, number];
-  const [s0, s1] = y.range() as [number, number];
-  const px = Math.abs(r1 - r0) / (x1 - x0);
-  const py = Math.abs(s1 - s0) / (y1 - y0);
-  if (px > py) {
-    const half = (Math.abs(r1 - r0) / py - (x1 - x0)) / 2;
-    x.domain([x0 - half, x1 + half]);
-  } else {
-    const half = (Math.abs(s1 - s0) / px - (y1 - y0)) / 2;
-    y.domain([y0 - half, y1 + half]);
-  }
 }
 
 /** Pixel coordinates rounded to 0.01, so that rendered SVG is stable and small. */

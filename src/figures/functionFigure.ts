@@ -1,28 +1,61 @@
-import { breakpoints, distinctKnots, greville, type Spline } from "../kernel/index.js";
+import { breakpoints, distinctKnots, type Spline } from "../kernel/index.js";
 import { axes } from "./axes.js";
-import { controlPolygon, type XY } from "./controlPolygon.js";
+import { vertically, type Constraint } from "./constrain.js";
 import { formatFraction } from "./fraction.js";
 import { frame, r2, type Frame } from "./frame.js";
 import { sub } from "./knotAxis.js";
 import { piecewiseGraph } from "./piecewiseGraph.js";
+import type { PieceStyle } from "./pieceStyle.js";
+import { draggablePoints, pointLayer, type PointLayer, type PointStyle } from "./points.js";
+import { overGreville } from "./xy.js";
 
-export interface FunctionFigureOptions {
+/** The layers of a function figure, back to front (the slide's own follow them). */
+export type FunctionLayer = "axes" | "breaks" | "graph" | "polygon";
+
+interface FunctionFigureCommon {
   width: number;
   height: number;
   yDomain: [number, number];
-  /** Called when a control value was dragged: the new values. */
-  onChange(values: number[]): void;
-  onEnd?(): void;
   /** Draw the control polygon over the Greville abscissae (default true). */
   polygon?: boolean;
-  /** Show the control values without letting them be dragged. */
-  readonly?: boolean;
   /** Which derivative to draw (0: f). */
   order?: number;
   yLabel?: string;
   margin?: { top: number; right: number; bottom: number; left: number };
   /** More layers, drawn above the graph and the polygon, for the slide's own marks. */
   layers?: readonly string[];
+  /** How the control values look and are named (default name: "control value i at ξᵢ = ...: v"). */
+  points?: PointStyle;
+  /** How the polynomial pieces are drawn (default: each in its own colour). */
+  pieces?: PieceStyle;
+}
+
+/** Control values to look at only: not focusable, nothing to call back. */
+export interface ReadonlyFunctionFigureOptions extends FunctionFigureCommon {
+  readonly: true;
+  /** @deprecated A read-only figure calls nothing back: leave it out. */
+  onChange?(values: number[]): void;
+  /** @deprecated A read-only figure calls nothing back: leave it out. */
+  onEnd?(): void;
+}
+
+/** Control values dragged up and down (or moved with the arrow keys). */
+export interface DraggableFunctionFigureOptions extends FunctionFigureCommon {
+  readonly?: false;
+  /** Called when a control value was dragged: the new values. */
+  onChange(values: number[]): void;
+  onEnd?(): void;
+  /** Where a control value may go; default vertically({ y: yDomain }). */
+  constrain?: Constraint;
+}
+
+export type FunctionFigureOptions = ReadonlyFunctionFigureOptions | DraggableFunctionFigureOptions;
+
+/** What one draw shows: layers to show or hide (those not named stay as they are), and styles. */
+export interface FunctionFigureDraw {
+  visible?: Partial<Record<FunctionLayer, boolean>>;
+  points?: PointStyle;
+  pieces?: PieceStyle;
 }
 
 /**
@@ -31,7 +64,9 @@ export interface FunctionFigureOptions {
  */
 export interface FunctionFigure {
   frame: Frame;
-  draw(spline: Spline): void;
+  draw(spline: Spline, o?: FunctionFigureDraw): void;
+  /** Shows or hides one layer: a FunctionLayer, or one of the slide's own. */
+  show(layer: string, visible: boolean): void;
 }
 
 export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): FunctionFigure {
@@ -45,28 +80,40 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
     margin: o.margin ?? { top: 14, right: 16, bottom: 26, left: 40 },
   });
   const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yLabel: o.yLabel ?? "f", yTicks: 4 });
-  const graph = piecewiseGraph(f.layer("graph"), { x: f.x, y: f.y, order: o.order ?? 0 });
+  const graph = piecewiseGraph(f.layer("graph"), { x: f.x, y: f.y, order: o.order ?? 0, ...o.pieces });
   let current: Spline | null = null;
-  const withPolygon = o.polygon ?? true;
-  const polygon = withPolygon
-    ? controlPolygon(f.layer("polygon"), {
+  const style: PointStyle = {
+    labelOf: (i, p) => `control value ${i + 1} at ξ${sub(i + 1)} = ${formatFraction(p[0])}: ${p[1].toFixed(2)}`,
+    ...o.points,
+  };
+  const layer = f.layer("polygon");
+  let polygon: PointLayer | null = null;
+  if (o.polygon !== false) {
+    if (o.readonly === true) {
+      // Values only to look at carry no names unless the slide gives them.
+      polygon = pointLayer(layer, { x: f.x, y: f.y, ...o.points });
+    } else {
+      const on = o;
+      polygon = draggablePoints(layer, {
         x: f.x,
         y: f.y,
-        vertical: true,
-        readonly: o.readonly === true,
-        clamp: { x: [-Infinity, Infinity], y: o.yDomain },
-        label: (i, p) => `control value ${i + 1} at ξ${sub(i + 1)} = ${formatFraction(p[0])}: ${p[1].toFixed(2)}`,
+        ...style,
+        labelOf: style.labelOf!,
+        constrain: on.constrain ?? vertically({ y: o.yDomain }),
         onMove(i, to) {
           if (current === null) return;
-          o.onChange(current.points.map((p, j) => (j === i ? to[1] : p[0]!)));
+          on.onChange(current.points.map((p, j) => (j === i ? to[1] : p[0]!)));
         },
-        onEnd: () => o.onEnd?.(),
-      })
-    : null;
+        onEnd: () => on.onEnd?.(),
+      });
+    }
+  }
   return {
     frame: f,
-    draw(spline) {
+    show: (layer, visible) => f.show(layer, visible),
+    draw(spline, d = {}) {
       current = spline;
+      for (const [name, v] of Object.entries(d.visible ?? {})) f.show(name, v);
       const alphas = distinctKnots(spline.knots, spline.degree);
       f.x.domain([alphas[0]!, alphas[alphas.length - 1]!]);
       ax.draw();
@@ -93,11 +140,8 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
           t.setAttribute("y", String(y1 - 2));
           t.textContent = `α${sub(l.i + 1)}`;
         });
-      graph.draw(spline);
-      if (polygon !== null) {
-        const xi = greville(spline.knots, spline.degree);
-        polygon.draw(spline.points.map((p, i): XY => [xi[i]!, p[0]!]));
-      }
+      graph.draw(spline, d.pieces);
+      polygon?.draw(overGreville(spline), d.points);
     },
   };
 }

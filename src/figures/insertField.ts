@@ -1,17 +1,32 @@
-import { parseKnotText } from "./parseKnots.js";
+import { readNumber } from "../deck/codecs.js";
 
-/** The keyboard's way to insert a knot: a field for t and a button, next to the clickable axis. */
-export function insertField(parent: HTMLElement, onInsert: (t: number) => void): HTMLElement {
+/**
+ * The keyboard's way to insert a knot: a field for t and a button, next to the clickable axis.
+ * `insert` takes the number (the slide's state checks it) and returns a refusal or null; the
+ * field shows the refusal beside itself, in words.
+ */
+export function insertField(parent: HTMLElement, insert: (t: number) => string | null): HTMLElement {
   const form = document.createElement("form");
   form.className = "insert-field";
   const id = `insert-${++fields}`;
-  form.innerHTML = `<label for="${id}">insert the knot</label> <input id="${id}" type="text" inputmode="decimal" size="6" autocomplete="off"> <button type="submit">Insert</button>`;
+  form.innerHTML =
+    `<label for="${id}">insert the knot</label> ` +
+    `<input id="${id}" type="text" inputmode="decimal" size="6" autocomplete="off" aria-describedby="${id}-msg"> ` +
+    `<button type="submit">Insert</button> <span id="${id}-msg" class="insert-message" role="status"></span>`;
   const input = form.querySelector("input")!;
+  const message = form.querySelector<HTMLSpanElement>(".insert-message")!;
   form.addEventListener("submit", (e) => {
     e.preventDefault();
-    const parsed = parseKnotText(input.value);
-    if (parsed.ok && parsed.knots.length === 1) onInsert(parsed.knots[0]!);
-    else onInsert(Number.NaN);
+    const typed = input.value.trim();
+    const t = readNumber(typed);
+    const problem =
+      typed === ""
+        ? "Type the knot to insert, for example 1 or 1/3."
+        : t === null
+          ? `"${typed}" is not one number; type one, for example 1 or 1/3.`
+          : insert(t);
+    message.textContent = problem ?? "";
+    input.setAttribute("aria-invalid", String(problem !== null));
   });
   parent.append(form);
   return form;

@@ -1,9 +1,9 @@
 import type { ScaleLinear } from "d3-scale";
 import type { InsertionWeight } from "../kernel/index.js";
-import type { XY } from "./controlPolygon.js";
 import { formatFraction } from "./fraction.js";
 import { r2, type G } from "./frame.js";
 import { tween } from "./motion.js";
+import type { XY } from "./xy.js";
 
 export interface InsertionFrame {
   /** The polygon before the insertion, as drawn (for a function: [xi_i, p_i]). */
@@ -12,6 +12,12 @@ export interface InsertionFrame {
   after: readonly XY[];
   /** The kernel's trace: which old points each new one combines, with which weight. */
   weights: readonly InsertionWeight[];
+}
+
+/** Parts of an insertion to show or hide (their visibility attribute); those not named are left as they are. */
+export interface InsertionVisibility {
+  oldPolygon?: boolean;
+  newPolygon?: boolean;
 }
 
 /**
@@ -23,14 +29,17 @@ export function insertionLayer(
   g: G,
   o: { x: ScaleLinear<number, number>; y: ScaleLinear<number, number>; labels?: boolean },
 ): {
-  draw(frame: InsertionFrame | null, ms: number): void;
+  draw(frame: InsertionFrame | null, ms: number, visible?: InsertionVisibility): void;
 } {
   const oldLine = g.append("polyline").attr("class", "old-polygon");
   const newLine = g.append("polyline").attr("class", "new-polygon");
   const points = g.append("g").attr("class", "new-points");
   const px = (p: XY) => `${r2(o.x(p[0]))},${r2(o.y(p[1]))}`;
   return {
-    draw(frame, ms) {
+    draw(frame, ms, visible = {}) {
+      const visibility = (v: boolean) => (v ? "visible" : "hidden");
+      if (visible.oldPolygon !== undefined) oldLine.attr("visibility", visibility(visible.oldPolygon));
+      if (visible.newPolygon !== undefined) newLine.attr("visibility", visibility(visible.newPolygon));
       if (frame === null) {
         oldLine.attr("points", "");
         newLine.attr("points", "");

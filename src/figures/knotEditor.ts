@@ -40,7 +40,8 @@ export function knotEditor(o: KnotEditorOptions): KnotEditor {
   root.innerHTML = `
     <div class="knot-fields">
       <label for="${id}-text">${o.label ?? "Knot vector"}</label>
-      <input id="${id}-text" class="knot-text" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" aria-describedby="${id}-msg">
+      <input id="${id}-text" class="knot-text" type="text" inputmode="decimal" autocomplete="off"
+        spellcheck="false" aria-describedby="${id}-msg">
       <label for="${id}-degree">degree D</label>
       <input id="${id}-degree" class="knot-degree" type="number" min="1" max="6" step="1" aria-describedby="${id}-msg">
     </div>
@@ -64,7 +65,8 @@ export function knotEditor(o: KnotEditorOptions): KnotEditor {
     text.setAttribute("aria-invalid", String(bad));
     root.classList.toggle("invalid", bad);
     if (bad) {
-      message.textContent = `${problems.join(" ")} The figures still show [${valid.knots.join(", ")}], degree ${valid.degree}.`;
+      message.textContent =
+        `${problems.join(" ")} ` + `The figures still show [${valid.knots.join(", ")}], degree ${valid.degree}.`;
       return problems;
     }
     message.textContent = "";

@@ -12,13 +12,6 @@ export function tex(source: string, display = false): string {
   });
 }
 
-/** An element holding rendered TeX. */
-export function texElement(source: string, display = false, tag: keyof HTMLElementTagNameMap = "span"): HTMLElement {
-  const el = document.createElement(tag);
-  el.innerHTML = tex(source, display);
-  return el;
-}
-
 /**
  * Prose with inline math between $...$, rendered into an element. The prose is text (never HTML);
  * only the math is KaTeX's markup.

@@ -1,6 +1,6 @@
 import type { ScaleLinear } from "d3-scale";
 import { formatFraction } from "./fraction.js";
-import { pointerDrag } from "./drag.js";
+import { arrowFraction, pointerDrag } from "./drag.js";
 import { r2, type G } from "./frame.js";
 
 /**
@@ -28,7 +28,6 @@ export function parameterMarker(
     .attr("class", "parameter-handle")
     .attr("tabindex", 0)
     .attr("role", "slider")
-    .attr("data-drag", "")
     .attr("aria-label", `the parameter ${name}`);
   handle.append("path").attr("d", "M0,0 L-9,16 L9,16 Z");
   const label = handle.append("text").attr("y", 32).attr("text-anchor", "middle");
@@ -38,10 +37,15 @@ export function parameterMarker(
     return Math.min(hi, Math.max(lo, o.snap ? o.snap(t) : t));
   };
   const node = handle.node()!;
-  pointerDrag(node, { move: (pt) => o.onMove(clamp(o.x.invert(pt.x))), end: () => o.onEnd?.() });
+  // Dragged by its tip on the axis: the grab offset is kept, so the marker does not jump to the pointer.
+  pointerDrag(node, {
+    origin: () => ({ x: o.x(current), y: o.baseline }),
+    move: (pt) => o.onMove(clamp(o.x.invert(pt.x))),
+    end: () => o.onEnd?.(),
+  });
   node.addEventListener("keydown", (e) => {
     const [lo, hi] = o.x.domain() as [number, number];
-    const small = (e.shiftKey ? 0.1 : 0.01) * (hi - lo);
+    const small = arrowFraction(e) * (hi - lo);
     const to = (
       {
         ArrowLeft: current - small,

@@ -1,15 +1,16 @@
 import type { ScaleLinear } from "d3-scale";
 import { derivativeAt, segmentSpline, toBezier, type Spline } from "../kernel/index.js";
-import { r2, type G } from "./frame.js";
-import { pieceColour } from "./palette.js";
+import type { G } from "./frame.js";
+import { polylinePath } from "./paths.js";
+import { classesOf, strokeOf, type PieceStyle } from "./pieceStyle.js";
 
-export interface PiecewiseGraphOptions {
+export interface PiecewiseGraphOptions extends PieceStyle {
   x: ScaleLinear<number, number>;
   y: ScaleLinear<number, number>;
   /** Which derivative to draw: 0 for f itself. */
   order: number;
   samples?: number;
-  /** Draw piece i from this colour index (default i). */
+  /** Draw piece i from this colour index (default i), when no colourOf is given. */
   colourOffset?: number;
 }
 
@@ -29,18 +30,26 @@ export function pieceSamples(
 
 /**
  * The graph of a spline function (points of dimension 1) or of one of its derivatives, one path
- * per polynomial piece, each in its own colour, so that a jump at a breakpoint shows as one.
+ * per polynomial piece, each in its own colour (or as the style says), so that a jump at a
+ * breakpoint shows as one.
  */
-export function piecewiseGraph(g: G, o: PiecewiseGraphOptions): { draw(spline: Spline): void } {
+export function piecewiseGraph(g: G, o: PiecewiseGraphOptions): { draw(spline: Spline, style?: PieceStyle): void } {
   return {
-    draw(spline) {
+    draw(spline, override) {
+      const style: PieceStyle = override === undefined ? o : { ...o, ...override };
       const pieces = pieceSamples(spline, o.order, o.samples);
       g.selectAll<SVGPathElement, (typeof pieces)[number]>("path.piece")
         .data(pieces)
         .join("path")
-        .attr("class", "piece")
-        .attr("stroke", (_p, i) => pieceColour(i + (o.colourOffset ?? 0)))
-        .attr("d", (p) => p.ts.map((t, i) => `${i === 0 ? "M" : "L"}${r2(o.x(t))},${r2(o.y(p.values[i]!))}`).join(""));
+        .attr("class", (_p, i) => classesOf("piece", style, i))
+        .attr("stroke", (_p, i) => strokeOf(style, i, o.colourOffset))
+        .attr("d", (p) =>
+          polylinePath(
+            p.ts.length,
+            (i) => o.x(p.ts[i]!),
+            (i) => o.y(p.values[i]!),
+          ),
+        );
     },
   };
 }

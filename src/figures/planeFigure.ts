@@ -1,8 +1,17 @@
-import { controlPolygon, type PolygonLayer, type XY } from "./controlPolygon.js";
+import type { Spline } from "../kernel/index.js";
+import { constrainToBox, type Box, type Constraint } from "./constrain.js";
 import { curveLayer, type CurveLayer } from "./curve.js";
 import { frame, type Frame } from "./frame.js";
+import { draggablePoints, pointLayer, type PointLayer, type PointStyle } from "./points.js";
+import { xys, type XY } from "./xy.js";
 
-export interface PlaneFigureOptions {
+/** The two layers every plane figure has (the slide's own go under, between or over them). */
+export type PlaneLayer = "curve" | "polygon";
+
+/** The box [0, 8] × [0, 4] of every plane figure. */
+export const PLANE_BOX: Box = { x: [0, 8], y: [0, 4] };
+
+interface PlaneFigureCommon {
   width?: number;
   height?: number;
   /** Layers between the curve (below) and the polygon (on top). */
@@ -13,40 +22,91 @@ export interface PlaneFigureOptions {
   samplesPerSpan?: number;
   /** How point i is named in its accessible label (default p1, p2, ...). */
   name?: (i: number) => string;
-  /** A point was dragged or moved with the keys to `to`. */
+  /** How the points look (and, overriding name, are named). */
+  points?: PointStyle;
+}
+
+/** Points to look at only: not focusable, nothing to call back. */
+export interface ReadonlyPlaneFigureOptions extends PlaneFigureCommon {
+  readonly: true;
+  /** @deprecated A read-only figure calls nothing back: leave it out. */
+  onMove?(i: number, to: XY): void;
+  /** @deprecated A read-only figure calls nothing back: leave it out. */
+  onEnd?(): void;
+}
+
+/** Points to drag, or to move with the arrow keys. */
+export interface DraggablePlaneFigureOptions extends PlaneFigureCommon {
+  readonly?: false;
+  /** A point was dragged or moved with the keys to `to` (constrained). */
   onMove(i: number, to: XY): void;
   onEnd?(): void;
-  /** Points to look at only. */
-  readonly?: boolean;
+  /** Where a point may go; default constrainToBox(PLANE_BOX). */
+  constrain?: Constraint;
+}
+
+export type PlaneFigureOptions = ReadonlyPlaneFigureOptions | DraggablePlaneFigureOptions;
+
+/** What one draw shows: layers to show or hide (those not named stay as they are), the points' style. */
+export interface PlaneFigureDraw {
+  visible?: Partial<Record<PlaneLayer, boolean>>;
+  points?: PointStyle;
+}
+
+export interface PlaneFigure {
+  frame: Frame;
+  curve: CurveLayer;
+  polygon: PointLayer;
+  /** Draws the curve of the spline and its control polygon (its points, as figure points). */
+  draw(spline: Spline, o?: PlaneFigureDraw): void;
+  /** Shows or hides one layer: a PlaneLayer, or one of the slide's own. */
+  show(layer: string, visible: boolean): void;
 }
 
 /**
  * The plane figure most slides share: the box [0, 8] × [0, 4], a curve drawn with evaluateMany,
- * and on top a control polygon whose points can be dragged or moved with the keys.
+ * and on top a control polygon whose points can be dragged or moved with the keys (or, readonly,
+ * only looked at).
  */
-export function planeFigure(
-  parent: HTMLElement,
-  o: PlaneFigureOptions,
-): { frame: Frame; curve: CurveLayer; polygon: PolygonLayer } {
+export function planeFigure(parent: HTMLElement, o: PlaneFigureOptions): PlaneFigure {
   const f = frame(parent, {
     width: o.width ?? 620,
     height: o.height ?? 420,
-    x: [0, 8],
-    y: [0, 4],
+    x: [...PLANE_BOX.x],
+    y: [...PLANE_BOX.y],
     label: "",
     layers: [...(o.under ?? []), "curve", ...(o.layers ?? []), "polygon", ...(o.over ?? [])],
     margin: { top: 12, right: 12, bottom: 12, left: 12 },
   });
   const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: o.samplesPerSpan ?? 60 });
   const name = o.name ?? ((i: number) => `p${i + 1}`);
-  const polygon = controlPolygon(f.layer("polygon"), {
-    x: f.x,
-    y: f.y,
-    clamp: { x: [0, 8], y: [0, 4] },
-    readonly: o.readonly === true,
-    label: (i, p) => `${name(i)} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
-    onMove: (i, to) => o.onMove(i, to),
-    ...(o.onEnd === undefined ? {} : { onEnd: () => o.onEnd!() }),
-  });
-  return { frame: f, curve, polygon };
+  const style: PointStyle = {
+    labelOf: (i, p) => `${name(i)} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
+    ...o.points,
+  };
+  let polygon: PointLayer;
+  if (o.readonly === true) polygon = pointLayer(f.layer("polygon"), { x: f.x, y: f.y, ...o.points });
+  else {
+    const on = o;
+    polygon = draggablePoints(f.layer("polygon"), {
+      x: f.x,
+      y: f.y,
+      ...style,
+      labelOf: style.labelOf!,
+      constrain: on.constrain ?? constrainToBox(PLANE_BOX),
+      onMove: (i, to) => on.onMove(i, to),
+      ...(on.onEnd === undefined ? {} : { onEnd: () => on.onEnd!() }),
+    });
+  }
+  return {
+    frame: f,
+    curve,
+    polygon,
+    show: (layer, visible) => f.show(layer, visible),
+    draw(spline, d = {}) {
+      for (const [layer, v] of Object.entries(d.visible ?? {})) f.show(layer, v);
+      curve.draw(spline);
+      polygon.draw(xys(spline.points), d.points);
+    },
+  };
 }

@@ -18,7 +18,9 @@ export function rangeInput(
 ): { set(v: number): void } {
   const root = document.createElement("label");
   root.className = "t-slider";
-  root.innerHTML = `${o.label} <input type="range" min="${o.min}" max="${o.max}" step="${o.step}" value="${o.value}"> <output></output>`;
+  root.innerHTML =
+    `${o.label} <input type="range" min="${o.min}" max="${o.max}" step="${o.step}" ` +
+    `value="${o.value}"> <output></output>`;
   parent.append(root);
   const input = root.querySelector("input")!;
   const output = root.querySelector("output")!;

@@ -299,7 +299,7 @@ export const anIssue: SlideSpec = {
         if (decoded === null || decoded.length < 3 || decoded.length > MAX_POINTS) {
           return `The control points in this link could not be read (they should be 3 to ${MAX_POINTS} pairs x,y); "An Issue" keeps what it shows.`;
         }
-        points = decoded as XY[];
+        points = decoded as [number, number][];
         touched = params.get("moved") === "1";
         dragBase = null;
         return null;

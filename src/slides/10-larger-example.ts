@@ -81,7 +81,7 @@ export const largerExample: SlideSpec = {
     });
     axisFrame.svg.classed("pickable", true);
     const tools = toolbar(figure, [["Reset", () => ((mine = []), draw(), ctx.stateChanged()), "Back to O"]]);
-    insertField(tools, (t) => insert(t));
+    insertField(tools, (t) => (insert(t), null));
 
     function insert(t: number): void {
       const last = chain()[chain().length - 1]!;

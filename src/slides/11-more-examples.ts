@@ -4,7 +4,7 @@ import { frame } from "../figures/frame.js";
 import { knotAxis } from "../figures/knotAxis.js";
 import type { SlideSpec } from "../deck/types.js";
 import { dimension } from "../kernel/index.js";
-import { describeSpace } from "./describe.js";
+import { describeSpace } from "../lecture/describe.js";
 import { EXAMPLES } from "./08-knot-vector.js";
 import { columns, knotVectorLink, para, reveal } from "./layout.js";
 

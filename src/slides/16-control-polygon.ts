@@ -6,7 +6,9 @@ import { functionFigure } from "../figures/functionFigure.js";
 import { xiMarks } from "../figures/xiMarks.js";
 import type { SlideSpec } from "../deck/types.js";
 import { greville, type Spline } from "../kernel/index.js";
-import { O, O_VALUES } from "./17-knot-insertion.js";
+import { O as LECTURE_O, O_VALUES } from "../lecture/index.js";
+
+const O = LECTURE_O.knots;
 import { columns, decodePoints, decodeValues, encodeValues, para, reveal, toolbar } from "./layout.js";
 
 export const controlPolygonSlide: SlideSpec = {

@@ -4,7 +4,9 @@ import { insertionLayer } from "../figures/insertionLayer.js";
 import { tex } from "../figures/math.js";
 import type { SlideSpec } from "../deck/types.js";
 import { insertKnot, type Spline } from "../kernel/index.js";
-import { O, etaTex, qTex } from "./17-knot-insertion.js";
+import { O as LECTURE_O, etaTex, qTex } from "../lecture/index.js";
+
+const O = LECTURE_O.knots;
 import { columns, para, pointsLink, reveal } from "./layout.js";
 
 const POINTS: XY[] = [

@@ -44,7 +44,7 @@ export const slides: readonly Slide[] = [
   legacy(deCasteljauSlide),
   legacy(generalCase),
   legacy(controlPolygonSlide),
-  legacy(knotInsertion),
+  knotInsertion,
   legacy(pictorially),
   legacy(evaluation),
   legacy(bezierCase),

@@ -19,10 +19,18 @@ export function columns(
   return { text, figure };
 }
 
-/** A paragraph that appears from step `from` on (0: always). */
-export function para(parent: HTMLElement, text: string, from = 0, tag: keyof HTMLElementTagNameMap = "p"): HTMLElement {
+/**
+ * A paragraph (prose with $TeX$) that appears from the step named `from` on; none: always.
+ * (A number is the old form, for slides not yet declared with defineSlide.)
+ */
+export function para(
+  parent: HTMLElement,
+  text: string,
+  from: string | number = 0,
+  tag: keyof HTMLElementTagNameMap = "p",
+): HTMLElement {
   const el = prose(text, tag);
-  if (from > 0) el.dataset.from = String(from);
+  if (from !== 0 && from !== "") el.dataset.from = String(from);
   parent.append(el);
   return el;
 }

@@ -156,3 +156,19 @@ export async function readText(locator: import("playwright-core").Locator): Prom
     return (copy.textContent ?? "").replace(/\s+/g, " ").trim();
   });
 }
+
+/** Elements of the visible slide. */
+export const on = (page: Page, selector: string, options?: { hasText?: string | RegExp }) =>
+  page.locator(`section.slide:not([hidden]) ${selector}`, options);
+
+/** The deck's address of a slide by its title, with a step and edits after it ("/3?t=1"). */
+export const url = (title: keyof typeof SLIDE, rest = ""): string => deckUrl(`index.html#/${SLIDE[title]}${rest}`);
+
+/** Drags the i-th element matching `selector` on the visible slide by (dx, dy) pixels. */
+export async function drag(page: Page, selector: string, i: number, dx: number, dy: number): Promise<void> {
+  const box = (await on(page, selector).nth(i).boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + dx, box.y + box.height / 2 + dy, { steps: 4 });
+  await page.mouse.up();
+}

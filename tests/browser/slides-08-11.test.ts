@@ -1,8 +1,7 @@
 import { describe, expect, it } from "vitest";
-import { deckUrl, onScreen, SHOTS, SLIDE, useBrowser } from "./harness.js";
+import { deckUrl, drag, on, onScreen, readText, SHOTS, SLIDE, useBrowser } from "./harness.js";
 
 const KV = SLIDE["Knot Vector"];
-
 const { open } = useBrowser();
 
 describe("the knot-vector editor", () => {
@@ -86,70 +85,76 @@ describe("the knot-vector editor", () => {
   });
 });
 
-describe("dragging control points", () => {
-  it("moves a point with the pointer, and the curve with it, on the title slide", async () => {
-    const { page, errors } = await open(deckUrl("index.html#/1"));
-    const handle = page.locator("section.slide:not([hidden]) circle.handle").nth(3);
-    const curve = page.locator("section.slide:not([hidden]) path.curve").first();
-    const before = await curve.getAttribute("d");
-    const box = (await handle.boundingBox())!;
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-    await page.mouse.down();
-    await page.mouse.move(box.x + 40, box.y + 60, { steps: 5 });
-    await page.mouse.up();
-    expect(await curve.getAttribute("d")).not.toBe(before);
-    expect(await handle.getAttribute("aria-label")).not.toBe("control point 4 at (4.0, 3.3)");
-    await expect.poll(() => page.url()).toMatch(/#\/1\?p=/);
+describe("A Small Example", () => {
+  it("typesets the two relations and shows a dragged member of V meeting both", async () => {
+    const { page, errors } = await open(deckUrl(`index.html#/${SLIDE["Interpretation: A Small Example"]}/4`));
+    const annotations = await on(page, ".relations annotation").allTextContents();
+    expect(annotations).toEqual([
+      "p_1'(1) = p_2'(1)",
+      "a_1 + 2a_2 = b_1 + 2b_2",
+      "p_1(1) = p_2(1)",
+      "a_0 + a_1 + a_2 = b_0 + b_1 + b_2",
+    ]);
+    expect(await readText(on(page, ".count-sum"))).toBe(
+      "So there are 6 variables and 2 relations between them: the dimension of V is 6 − 2 = 4.",
+    );
+    await drag(page, "circle.handle", 2, 0, 60);
+    const live = await readText(on(page, ".caption").first());
+    const reads = [...live.matchAll(/reads (-?\d+\.\d+) = (-?\d+\.\d+)/g)];
+    expect(reads).toHaveLength(2);
+    for (const [, l, r] of reads) expect(l).toBe(r);
     expect(errors).toEqual([]);
     await page.context().close();
   });
+});
 
-  it("moves a focused point with the arrow keys, Shift for big moves, without leaving the slide", async () => {
-    const { page } = await open(deckUrl("index.html#/1"));
-    const handle = page.locator("section.slide:not([hidden]) circle.handle").nth(0);
-    await handle.focus();
-    expect(await handle.getAttribute("aria-label")).toBe("control point 1 at (0.4, 1.2)");
-    await page.keyboard.press("ArrowRight");
-    expect(await handle.getAttribute("aria-label")).toBe("control point 1 at (0.5, 1.2)");
-    await page.keyboard.press("Shift+ArrowUp");
-    expect(await handle.getAttribute("aria-label")).toBe("control point 1 at (0.5, 1.6)");
-    expect(await onScreen(page)).toMatchObject({ slide: 1 });
+describe("Pictorially, a larger example", () => {
+  const n = SLIDE["Pictorially, a larger example"];
+  it("adds one dimension per knot inserted, by the lecture or by a click on the axis, and keeps the function", async () => {
+    const { page, errors } = await open(deckUrl(`index.html#/${n}/2`));
+    const dims = async () => (await on(page, ".insert-table tbody tr").allInnerTexts()).map((r) => r.split("\t").pop());
+    expect(await dims()).toEqual(["5", "6", "7"]);
+    const axis = on(page, ".knot-axis-hit");
+    const box = (await axis.boundingBox())!;
+    await page.mouse.click(box.x + box.width * 0.75, box.y + box.height / 2);
+    expect(await dims()).toEqual(["5", "6", "7", "8"]);
+    expect(await on(page, ".insert-table tbody tr").last().innerText()).toMatch(/\+ 3\t\[0,0,0,1,2,2,3,4,4,4\]\t10\t8/);
+    const label = (await on(page, ".column-figure svg.figure").first().getAttribute("aria-label"))!;
+    const gap = Number(/at most (\S+)\.$/.exec(label)![1]);
+    expect(gap).toBeLessThan(1e-12);
+    await expect.poll(() => page.url()).toMatch(/\?ins=3$/);
+    // The end of the domain is already there D times: the kernel refuses, in words.
+    await page.mouse.click(box.x + 1, box.y + box.height / 2);
+    expect(await on(page, ".knot-message").innerText()).toBe(
+      "0 is an end of the domain and occurs 3 times, the most a degree-3 knot vector allows; it cannot be inserted again.",
+    );
+    expect(await dims()).toEqual(["5", "6", "7", "8"]);
+    expect(errors).toEqual([]);
     await page.context().close();
   });
+});
 
-  it("counts de Casteljau's interpolations on An Issue as points are added", async () => {
-    const { page } = await open(deckUrl("index.html#/2/2"));
-    const caption = page.locator("section.slide:not([hidden]) .caption").first();
-    expect(await caption.innerText()).toBe(
-      "11 control points, degree n = 10: de Casteljau takes n(n+1)/2 = 55 interpolations per point, 11,055 for the 201 points drawn.",
+describe("Interpretation: More Examples", () => {
+  it("gives the spaces S, O, A, B with dimensions 4, 5, 6, 7, and reads a knot vector the reader types", async () => {
+    const { page, errors } = await open(deckUrl(`index.html#/${SLIDE["Interpretation: More Examples"]}/5`));
+    const rows = (await on(page, ".more-examples tbody tr").allInnerTexts()).map((r) => r.split("\t"));
+    expect(rows.map((r) => r[3])).toEqual(["4", "5", "6", "7"]);
+    expect(rows[0]![2]).toBe("the space of all cubic polynomial functions on [0, 1]");
+    expect(rows[3]![2]).toBe(
+      "the space of all piece-wise polynomial functions of degree 3 on [0, 4] with (i) defect 1 at 1 and (ii) defect 2 at 2",
     );
-    await page.locator("section.slide:not([hidden]) button", { hasText: "Add point" }).click();
-    expect(await caption.innerText()).toMatch(/^12 control points, degree n = 11: .* = 66 interpolations/);
-    await page.locator("section.slide:not([hidden]) button", { hasText: "Remove point" }).click();
-    await page.locator("section.slide:not([hidden]) button", { hasText: "Remove point" }).click();
-    expect(await caption.innerText()).toMatch(/^10 control points, degree n = 9: .* = 45 interpolations/);
-    expect(await page.locator("section.slide:not([hidden]) circle.handle").count()).toBe(10);
-    await page.locator("section.slide:not([hidden]) button", { hasText: "Reset" }).click();
-    expect(await caption.innerText()).toMatch(/= 55 interpolations/);
-    await page.context().close();
-  });
-
-  it("shows on An Issue that dragging one point moves the whole curve", async () => {
-    const { page } = await open(deckUrl("index.html#/2/4"));
-    const pull = page.locator("section.slide:not([hidden]) .caption").nth(1);
-    expect(await pull.innerText()).toMatch(
-      /^Control point 6 pulls on 199 of the 201 points drawn \(its basis function is positive there\); 199 moved by more than 10⁻¹²\./,
+    expect(await on(page, ".count-sum").innerText()).toBe(
+      "V(O) ⊂ V(A) ⊂ V(B): A is O with the knot 2 added, B is A with 1 added, and the dimensions grow 5, 6, 7.",
     );
-    const handle = page.locator("section.slide:not([hidden]) circle.handle").nth(2);
-    const box = (await handle.boundingBox())!;
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-    await page.mouse.down();
-    await page.mouse.move(box.x + 10, box.y - 80, { steps: 4 });
-    await page.mouse.up();
-    expect(await pull.innerText()).toMatch(
-      /^Control point 3 pulls on 199 of the 201 points drawn .*; 1\d\d moved by more than 10⁻¹²\./,
+    await on(page, ".knot-degree").fill("3");
+    await on(page, ".knot-text").fill("0 0 0 1 1 1");
+    expect(await on(page, ".your-answer").innerText()).toBe(
+      "V([0,0,0,1,1,1]) is the space of all cubic polynomial functions on [0, 1]; its dimension is 6 − 3 + 1 = 4.",
     );
-    await page.screenshot({ path: `${SHOTS}/an-issue-dragged.png` });
+    await on(page, ".knot-text").fill("0 0 0 1 1");
+    expect(await on(page, ".knot-message").innerText()).toMatch(/^The last knot \(1\) occurs twice/);
+    expect(await on(page, ".your-answer").innerText()).toMatch(/^V\(\[0,0,0,1,1,1\]\)/);
+    expect(errors).toEqual([]);
     await page.context().close();
   });
 });

@@ -1,0 +1,47 @@
+/**
+ * Screenshots of chosen slides and steps, to look at while working on a slide:
+ *   npx tsx tests/tools/shoot.ts OUT_DIR 17/0 17/3 "18/2?p=..." [--phone] [--motion]
+ * It builds the single-file deck into OUT_DIR (once per call) and saves OUT_DIR/<slide>-<step>.png,
+ * at 1280x720 (or 390x844 with --phone). Prints console errors it saw.
+ */
+import { resolve } from "node:path";
+import { build } from "vite";
+import { chromium } from "playwright-core";
+import { launchChromium } from "../browser/setup.js";
+
+const [out, ...rest] = process.argv.slice(2);
+if (out === undefined) throw new Error("usage: shoot.ts OUT_DIR SLIDE/STEP ... [--phone]");
+const phone = rest.includes("--phone");
+const motion = rest.includes("--motion");
+const targets = rest.filter((a) => !a.startsWith("--"));
+const root = resolve(import.meta.dirname, "../..");
+await build({
+  root,
+  logLevel: "warn",
+  configFile: resolve(root, "vite.config.ts"),
+  mode: "single",
+  define: { "import.meta.env.VITE_TEX_STRICT": JSON.stringify("1") },
+  build: { outDir: resolve(out, "single"), emptyOutDir: true },
+});
+const { browser } = await launchChromium((o) => chromium.launch(o));
+try {
+  const context = await browser.newContext({
+    viewport: phone ? { width: 390, height: 844 } : { width: 1280, height: 764 },
+    reducedMotion: motion ? "no-preference" : "reduce",
+  });
+  const page = await context.newPage();
+  page.on("console", (m) => {
+    if (m.type() === "error") console.log(`console error: ${m.text()}`);
+  });
+  page.on("pageerror", (e) => console.log(`page error: ${String(e)}`));
+  for (const t of targets) {
+    await page.goto(`file://${resolve(out, "single/index.html")}#/${t}`);
+    await page.waitForSelector("[data-ready=true]", { state: "attached" });
+    await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
+    const file = resolve(out, `${t.replace(/[/?&=,;]/g, "-").slice(0, 60)}${phone ? "-phone" : ""}.png`);
+    await page.screenshot({ path: file });
+    console.log(file);
+  }
+} finally {
+  await browser.close();
+}
