@@ -45,19 +45,19 @@ export interface Scene<S extends Schema, N extends string> {
   /** The step names, in order. */
   readonly steps: readonly N[];
   /** The state now. */
-  state(): Values<S>;
+  state: () => Values<S>;
   /**
    * Changes the state from the page (a drag, a field, a button): every value is checked by its
    * codec first. Returns null when applied (the slide is rendered and the link updated), else
    * the message of the first refusal, and nothing changes.
    */
-  set(patch: Partial<Values<S>>): string | null;
+  set: (patch: Partial<Values<S>>) => string | null;
   /** Say something to screen readers, once. */
-  announce(message: string): void;
+  announce: (message: string) => void;
   /** A link to another slide of the deck by its title, at a step, with state parameters. */
-  linkTo(title: string, step?: number, params?: Record<string, string>): string;
+  linkTo: (title: string, step?: number, params?: Record<string, string>) => string;
   /** The reader changed the state while the steps play: play them again from the first. */
-  replay(): void;
+  replay: () => void;
 }
 
 export interface SlideDefinition<S extends Schema, N extends string> {
