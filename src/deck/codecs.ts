@@ -5,6 +5,9 @@
  */
 import { checkKnots } from "../kernel/index.js";
 import { toFraction } from "../figures/fraction.js";
+import { readNumber } from "../figures/parseKnots.js";
+
+export { readNumber };
 
 export type Result<T> = { ok: true; value: T } | { ok: false; message: string };
 
@@ -63,19 +66,6 @@ export function textCodec<T>(o: TextCodec<T>): Codec<T> {
   };
 }
 
-/** A number as a person types it: 2, -0.5, 1e-3 or a fraction such as 1/3. Null when it is none. */
-export function readNumber(text: string): number | null {
-  const entry = text.trim();
-  const fraction = /^([+-]?\d+(?:\.\d+)?)\/(\d+(?:\.\d+)?)$/.exec(entry);
-  if (fraction !== null) {
-    const d = Number(fraction[2]);
-    return d === 0 ? null : Number(fraction[1]) / d;
-  }
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(entry)) return null;
-  const v = Number(entry);
-  return Number.isFinite(v) ? v : null;
-}
-
 /**
  * A number as a link writes it: exactly as a fraction when it is one with a small denominator
  * (1/3 stays 1/3), else rounded to `digits` decimals.
@@ -87,6 +77,12 @@ export function writeNumber(v: number, digits = 6): string {
   }
   return String(round(v, digits));
 }
+
+/** v exactly, when it is a fraction with a small denominator (1/3); else rounded to `digits` decimals. */
+const keep = (v: number, digits: number): number => {
+  const f = toFraction(v, 100);
+  return f !== null && f.numerator / f.denominator === v ? v : round(v, digits);
+};
 
 const round = (v: number, digits: number): number => {
   const r = Number(v.toFixed(digits));
@@ -126,7 +122,7 @@ export function number(o: NumberOptions): Codec<number> {
     check(v) {
       if (typeof v !== "number" || !Number.isFinite(v)) return no("is not a number.");
       const problem = inRange(v, o.min, o.max, o.whole === true) ?? o.refine?.(v) ?? null;
-      return problem === null ? ok(o.whole === true ? v : round(v, digits)) : no(problem);
+      return problem === null ? ok(o.whole === true ? v : keep(v, digits)) : no(problem);
     },
   });
 }
@@ -206,7 +202,7 @@ export function numbers(o: ListOptions): Codec<readonly number[]> {
           return no(`must hold numbers ${range}; ${writeNumber(x)} is not.`);
         }
       }
-      return ok(v.map((x) => round(x, digits)));
+      return ok(v.map((x) => keep(x, digits)));
     },
   });
 }

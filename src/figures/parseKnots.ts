@@ -11,7 +11,7 @@ export function parseKnotText(text: string): ParsedKnots {
   const entries = trimmed.split(/[\s,;]+/).filter((e) => e !== "");
   const knots: number[] = [];
   for (const [i, entry] of entries.entries()) {
-    const value = parseEntry(entry);
+    const value = readNumber(entry);
     if (value === null) return { ok: false, message: `Entry ${i + 1} ("${entry}") is not a number.` };
     knots.push(value);
   }
@@ -20,7 +20,9 @@ export function parseKnotText(text: string): ParsedKnots {
   return { ok: true, knots };
 }
 
-function parseEntry(entry: string): number | null {
+/** A number as a person types it: 2, -0.5, 1e-3 or a fraction such as 1/3. Null when it is none. */
+export function readNumber(text: string): number | null {
+  const entry = text.trim();
   const fraction = /^([+-]?\d+(?:\.\d+)?)\/(\d+(?:\.\d+)?)$/.exec(entry);
   if (fraction !== null) {
     const d = Number(fraction[2]);
