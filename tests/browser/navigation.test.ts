@@ -100,14 +100,23 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.context().close();
   });
 
-  it("ends tweened steps in the same state as jumps (with motion on)", async () => {
-    const moving = await open(deckUrl("index.html#/2/2"), { motion: true });
-    await moving.page.keyboard.press("ArrowRight");
-    const tweened = await visibleMarkup(moving.page);
-    const jumped = await open(deckUrl("index.html#/2/3"));
-    expect(tweened).toBe(await visibleMarkup(jumped.page));
-    await moving.page.context().close();
-    await jumped.page.context().close();
+  it("ends tweened steps in the same state as jumps, on every animated slide (with motion on)", async () => {
+    const moving = await open(deckUrl("index.html#/1"), { motion: true });
+    const jumped = await open(deckUrl("index.html#/1"));
+    for (const [i, slide] of (await deckShape(moving.page)).entries()) {
+      if (slide.steps === 0) continue;
+      await moving.page.goto(deckUrl(`index.html#/${i + 1}/0`));
+      await moving.page.reload();
+      await moving.page.waitForSelector("[data-ready=true]", { state: "attached" });
+      // Steps pressed faster than they tween: each tween is cut short by the next, and still ends right.
+      for (let k = 0; k < slide.steps; k++) await moving.page.keyboard.press("ArrowRight");
+      await jumped.page.goto(deckUrl(`index.html#/${i + 1}/${slide.steps}`));
+      await jumped.page.reload();
+      await jumped.page.waitForSelector("[data-ready=true]", { state: "attached" });
+      expect(await onScreen(moving.page)).toEqual(await onScreen(jumped.page));
+      expect(await visibleMarkup(moving.page), slide.title).toBe(await visibleMarkup(jumped.page));
+    }
+    expect(moving.errors).toEqual([]);
   });
 
   it("shows only the current slide: the others are hidden from sight, focus and screen readers", async () => {
