@@ -38,7 +38,8 @@ export function parseHash(hash: string, stepCounts: readonly number[]): ParsedLo
 
 /** The hash of a location; the step is left out at 0 and the parameters when there are none. */
 export function formatHash(slide: number, step: number, params: Record<string, string> = {}): string {
-  const query = new URLSearchParams(params).toString();
+  // Commas, semicolons and slashes stay as they are, so a shared link reads as 0,0,1/3;1,2.
+  const query = new URLSearchParams(params).toString().replace(/%2C/g, ",").replace(/%3B/g, ";").replace(/%2F/g, "/");
   return `#/${slide}${step > 0 ? `/${step}` : ""}${query === "" ? "" : `?${query}`}`;
 }
 

@@ -29,7 +29,8 @@ describe("the URL hash", () => {
   it("writes the shortest hash for a place", () => {
     expect(formatHash(2, 0)).toBe("#/2");
     expect(formatHash(2, 3)).toBe("#/2/3");
-    expect(formatHash(3, 1, { knots: "0,1" })).toBe("#/3/1?knots=0%2C1");
+    expect(formatHash(3, 1, { knots: "0,1/3", p: "1,2;3,4" })).toBe("#/3/1?knots=0,1/3&p=1,2;3,4");
+    expect(formatHash(3, 0, { t: "a&b=c" })).toBe("#/3?t=a%26b%3Dc");
   });
 });
 
