@@ -185,11 +185,11 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
   function visit(hash: string): void {
     const parsed = parseHash(hash, shape.steps);
     const refuse = (text: string) => {
-      chrome.message(`${text} Showing slide ${at.slide} instead.`);
+      chrome.message(text);
       if (!shown) show(at, false);
       location_.write(hashOf(at), "replace");
     };
-    if (!parsed.ok) return refuse(parsed.message);
+    if (!parsed.ok) return refuse(`${parsed.message} Showing slide ${at.slide} instead.`);
     const { slide, step, params } = parsed.location;
     if (moveTo(at, shape, slide, step) === null) return refuse(`This page shows slide ${options.only} only.`);
     chrome.closeDialogs();

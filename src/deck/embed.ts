@@ -7,67 +7,112 @@ import type { Deck, DeckPosition } from "./deck.js";
  * or { ..., id, error }. The deck also tells the host, unasked, when it is ready and whenever
  * the slide or the step changes: { type: "bspline-deck", event: "ready" | "slidechange" |
  * "stepchange", ...position }.
+ *
+ * By default any page may embed and drive the deck (it exposes navigation only). A deployer can
+ * name the pages allowed to: `?origins=https://a.example,https://b.example` in the deck's
+ * address, or `<meta name="bspline-origins" content="https://a.example">` in its index.html.
+ * Then messages from other origins are ignored and events go to the named origins only.
  */
 export const METHODS = ["goTo", "step", "next", "previous", "position"] as const;
 export type Method = (typeof METHODS)[number];
 
 export const MESSAGE_TYPE = "bspline-deck";
 
+/** The origins allowed to drive the deck; null: any. Pure. */
+export function allowedOrigins(query: string | null, meta: string | null): readonly string[] | null {
+  const list = [query, meta]
+    .flatMap((v) => (v ?? "").split(/[\s,]+/))
+    .filter((o) => o !== "")
+    .map((o) => {
+      try {
+        return new URL(o).origin;
+      } catch {
+        return null;
+      }
+    })
+    .filter((o): o is string => o !== null && o !== "null");
+  return list.length === 0 ? null : [...new Set(list)];
+}
+
+/** A value from a message, named for an error message; never throws. */
+function named(v: unknown): string {
+  if (typeof v === "string") return `"${v.slice(0, 40)}"`;
+  if (typeof v === "number" || typeof v === "boolean" || v === null || v === undefined) return String(v);
+  if (typeof v === "bigint") return `${v.toString()}n`;
+  return Array.isArray(v) ? "a list" : "an object";
+}
+
 export function connectEmbed(deck: Deck): void {
   if (window.parent === window) return;
-  const post = (data: object, target: MessageEventSource | null = window.parent, origin = "*") => {
-    (target as Window).postMessage({ type: MESSAGE_TYPE, ...data }, origin);
+  const meta = document.querySelector<HTMLMetaElement>('meta[name="bspline-origins"]')?.content ?? null;
+  const origins = allowedOrigins(new URLSearchParams(location.search).get("origins"), meta);
+  const send = (target: MessageEventSource, data: object, origin: string) => {
+    try {
+      (target as Window).postMessage({ type: MESSAGE_TYPE, ...data }, origin);
+    } catch {
+      // A reply that cannot be sent (the host went away): nothing to tell.
+    }
+  };
+  const announce = (data: object) => {
+    for (const origin of origins ?? ["*"]) send(window.parent, data, origin);
   };
   let last: DeckPosition = deck.position();
   deck.onChange((p) => {
     const event = p.slide !== last.slide ? "slidechange" : p.step !== last.step ? "stepchange" : null;
     last = p;
-    if (event !== null) post({ event, ...p });
+    if (event !== null) announce({ event, ...p });
   });
   window.addEventListener("message", (e: MessageEvent) => {
+    if (e.source === null || (origins !== null && !origins.includes(e.origin))) return;
+    const source = e.source;
     const data = e.data as { type?: unknown; method?: unknown; args?: unknown; id?: unknown } | null;
     if (data === null || typeof data !== "object" || data.type !== MESSAGE_TYPE || data.method === undefined) return;
     const id = data.id;
-    if (e.source === null) return;
-    const reply = (body: object) => post({ id, ...body }, e.source, e.origin === "null" ? "*" : e.origin);
-    if (typeof data.method !== "string" || !(METHODS as readonly string[]).includes(data.method)) {
-      reply({ error: `Unknown method ${JSON.stringify(data.method)}; the deck accepts ${METHODS.join(", ")}.` });
-      return;
+    const reply = (body: object) => send(source, { id, ...body }, e.origin === "null" ? "*" : e.origin);
+    try {
+      reply(answer(deck, data.method, data.args));
+    } catch (error) {
+      reply({ error: `The deck could not do that: ${error instanceof Error ? error.message : named(error)}` });
     }
-    const args = Array.isArray(data.args) ? data.args : [];
-    const numbers = args.every((a) => typeof a === "number" && Number.isInteger(a));
-    if (!numbers) {
-      reply({ error: "Arguments must be whole numbers: goTo(slide, step), step(k)." });
-      return;
-    }
-    const [a, b] = args as number[];
-    switch (data.method as Method) {
-      case "goTo": {
-        const { slideCount } = deck.position();
-        if (a === undefined || a < 1 || a > slideCount)
-          return reply({ error: `goTo needs a slide number from 1 to ${slideCount}.` });
-        deck.goTo(a, b ?? 0);
-        const p = deck.position();
-        if (p.slide !== a) return reply({ error: `This page shows slide ${p.slide} only.`, result: p });
-        break;
-      }
-      case "step": {
-        const { stepCount } = deck.position();
-        if (a === undefined || a < 0 || a > stepCount)
-          return reply({ error: `step needs a step number from 0 to ${stepCount}.` });
-        deck.step(a);
-        break;
-      }
-      case "next":
-        deck.next();
-        break;
-      case "previous":
-        deck.previous();
-        break;
-      case "position":
-        break;
-    }
-    reply({ result: deck.position() });
   });
-  post({ event: "ready", ...deck.position() });
+  announce({ event: "ready", ...deck.position() });
+}
+
+/** What the deck answers to one call: { result } or { error }. */
+function answer(deck: Deck, method: unknown, rawArgs: unknown): { result?: DeckPosition; error?: string } {
+  if (typeof method !== "string" || !(METHODS as readonly string[]).includes(method)) {
+    return { error: `Unknown method ${named(method)}; the deck accepts ${METHODS.join(", ")}.` };
+  }
+  const args: unknown[] = Array.isArray(rawArgs) ? rawArgs : [];
+  if (!args.every((a) => typeof a === "number" && Number.isInteger(a))) {
+    return { error: "Arguments must be whole numbers: goTo(slide, step), step(k)." };
+  }
+  const [a, b] = args as number[];
+  switch (method as Method) {
+    case "goTo": {
+      const { slideCount } = deck.position();
+      if (a === undefined || a < 1 || a > slideCount)
+        return { error: `goTo needs a slide number from 1 to ${slideCount}.` };
+      deck.goTo(a, b ?? 0);
+      const p = deck.position();
+      if (p.slide !== a) return { error: `This page shows slide ${p.slide} only.`, result: p };
+      break;
+    }
+    case "step": {
+      const { stepCount } = deck.position();
+      if (a === undefined || a < 0 || a > stepCount)
+        return { error: `step needs a step number from 0 to ${stepCount}.` };
+      deck.step(a);
+      break;
+    }
+    case "next":
+      deck.next();
+      break;
+    case "previous":
+      deck.previous();
+      break;
+    case "position":
+      break;
+  }
+  return { result: deck.position() };
 }

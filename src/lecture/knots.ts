@@ -1,6 +1,6 @@
 /**
  * The lecture's knot vectors, in its convention (ends of multiplicity D). Every slide that uses
- * one takes it from here. ../shared/lecture/OUTLINE.md, page 8, lists them.
+ * one takes it from here. The lecture lists them on its page 8.
  */
 export interface NamedKnots {
   readonly name: string;
@@ -23,6 +23,20 @@ export const SMALL: NamedKnots = { name: "[0,0,1,2,2]", knots: [0, 0, 1, 2, 2], 
 
 /** The examples of page 8, in the lecture's order. */
 export const EXAMPLES: readonly NamedKnots[] = [S, O, A, B, D_AS_PRINTED];
+
+/**
+ * The knots of `bigger` that `smaller` lacks (as a multiset, in the order of `bigger`), or null if
+ * `smaller` is not inside it: A is O with [2] added, B is A with [1] added.
+ */
+export function addedKnots(smaller: readonly number[], bigger: readonly number[]): number[] | null {
+  const rest = [...bigger];
+  for (const k of smaller) {
+    const i = rest.indexOf(k);
+    if (i < 0) return null;
+    rest.splice(i, 1);
+  }
+  return rest;
+}
 
 /** The Bézier knot vector of degree n in the lecture's convention: [0 (n times), 1 (n times)]. */
 export function bezierKnots(n: number): number[] {

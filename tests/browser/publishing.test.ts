@@ -68,6 +68,75 @@ describe("embedding in a course page on another origin", () => {
     await page.context().close();
   });
 
+  it("answers hostile messages with an error and never throws", async () => {
+    const { page, errors } = await open(example(), { ready: "#log" });
+    await expect.poll(() => page.locator("#log").innerText()).toMatch(/"event":"ready"/);
+    const replies = await page.evaluate(async (origin) => {
+      const frame = (document.getElementById("deck") as HTMLIFrameElement).contentWindow!;
+      const circular: Record<string, unknown> = {};
+      circular.self = circular;
+      const messages = [
+        { type: "bspline-deck", method: 10n, id: 1 },
+        { type: "bspline-deck", method: circular, id: 2 },
+        { type: "bspline-deck", method: "goTo", args: [circular], id: 3 },
+        { type: "bspline-deck", method: "goTo", args: [1e308], id: 4 },
+        { type: "bspline-deck", method: "step", args: [-1], id: 5 },
+      ];
+      const got: unknown[] = [];
+      const all = new Promise<void>((resolve) =>
+        window.addEventListener("message", (e) => {
+          if (typeof (e.data as { id?: unknown } | null)?.id === "number") got.push(e.data);
+          if (got.length === messages.length) resolve();
+        }),
+      );
+      for (const m of messages) frame.postMessage(m, origin);
+      await all;
+      return got.map((r) => (r as { error?: string }).error ?? "no error");
+    }, inject("deckOrigin"));
+    const slideCount = Number(/"slideCount":(\d+)/.exec(await page.locator("#log").innerText())![1]);
+    expect(replies).toEqual([
+      "Unknown method 10n; the deck accepts goTo, step, next, previous, position.",
+      "Unknown method an object; the deck accepts goTo, step, next, previous, position.",
+      "Arguments must be whole numbers: goTo(slide, step), step(k).",
+      `goTo needs a slide number from 1 to ${slideCount}.`,
+      "step needs a step number from 0 to 0.",
+    ]);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("talks only to the origins a deployer names with ?origins=", async () => {
+    const deck = encodeURIComponent(deckUrl("index.html?origins=https://course.example"));
+    const { page } = await open(`${inject("hostOrigin")}/embed-example.html?deck=${deck}`, { ready: "#log" });
+    const inside = page.frameLocator("#deck");
+    await inside.locator(".deck[data-ready=true]").waitFor({ state: "attached" });
+    await page.evaluate((origin) => {
+      const frame = (document.getElementById("deck") as HTMLIFrameElement).contentWindow!;
+      frame.postMessage({ type: "bspline-deck", method: "goTo", args: [2, 0], id: 7 }, origin);
+    }, inject("deckOrigin"));
+    // A key pressed after the message: had the deck obeyed it, this would be slide 2, step 1.
+    await inside.locator("section.slide:not([hidden]) h2").click();
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => inside.locator(".deck").getAttribute("data-slide")).toBe("2");
+    expect(await inside.locator(".deck").getAttribute("data-step")).toBe("0");
+    // Nothing reached this page: neither iframe's ready event, nor a reply.
+    expect(await page.locator("#log").innerText()).toBe("");
+    await page.context().close();
+  });
+
+  it("the example page takes only an http(s) deck address", async () => {
+    const { page, errors } = await open(
+      `${inject("hostOrigin")}/embed-example.html?deck=javascript:alert(document.domain)`,
+      {
+        ready: "#log",
+      },
+    );
+    await expect.poll(() => page.locator("#refused").innerText()).toMatch(/must be an http or https address/);
+    expect(await page.locator("#deck").getAttribute("src")).toMatch(/^\.\/index\.html\?embed$/);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it("takes keys only while the iframe has focus", async () => {
     const { page } = await open(example(), { ready: "#log" });
     await expect.poll(() => page.locator("#log").innerText()).toMatch(/deck: .*"event":"ready"/);
