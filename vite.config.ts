@@ -25,7 +25,8 @@ export default defineConfig(({ mode }) => ({
   build:
     mode === "single"
       ? { outDir: "dist-single", assetsInlineLimit: Number.MAX_SAFE_INTEGER, cssCodeSplit: false }
-      : { outDir: "dist" },
+      : // Every font a file, none a data: URL, so that a strict Content-Security-Policy holds (README).
+        { outDir: "dist", assetsInlineLimit: 0 },
   test: {
     include: ["tests/**/*.test.ts"],
     reporters: ["default", "./tests/summary-reporter.ts"],

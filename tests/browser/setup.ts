@@ -42,27 +42,44 @@ const TYPES: Record<string, string> = {
   ".png": "image/png",
 };
 
-/** A static server for `dir`, mounted at `prefix`, on a free port of the loopback address. */
-async function serve(dir: string, prefix: string): Promise<{ server: Server; origin: string }> {
+/**
+ * The Content-Security-Policy the README documents for a deployment, sent by the test server on
+ * /csp/: scripts, styles and fonts from the deck's own files only; KaTeX sets style attributes.
+ */
+export const CSP =
+  "default-src 'none'; script-src 'self'; style-src 'self'; style-src-attr 'unsafe-inline'; " +
+  "font-src 'self'; img-src 'self'; connect-src 'self'; base-uri 'none'; form-action 'self'";
+
+/**
+ * A static server for `dir`, mounted at `prefix`, on a free port of the loopback address; more
+ * mounts (a folder at another prefix, with extra response headers) may share its origin.
+ */
+async function serve(
+  dir: string,
+  prefix: string,
+  more: readonly { dir: string; prefix: string; headers: Record<string, string> }[] = [],
+): Promise<{ server: Server; origin: string }> {
   const server = createServer((req, res) => void respond(req, res));
   async function respond(
     req: import("node:http").IncomingMessage,
     res: import("node:http").ServerResponse,
   ): Promise<void> {
     const url = new URL(req.url ?? "/", "http://localhost");
-    if (!url.pathname.startsWith(prefix)) {
+    const mount = [...more, { dir, prefix, headers: {} }].find((m) => url.pathname.startsWith(m.prefix));
+    if (mount === undefined) {
       res.writeHead(404).end("not here");
       return;
     }
-    let file = normalize(join(dir, decodeURIComponent(url.pathname.slice(prefix.length))));
-    if (!file.startsWith(dir)) {
-      res.writeHead(403).end();
-      return;
-    }
     try {
+      let file = normalize(join(mount.dir, decodeURIComponent(url.pathname.slice(mount.prefix.length))));
+      if (!file.startsWith(mount.dir)) {
+        res.writeHead(403).end();
+        return;
+      }
       if ((await stat(file)).isDirectory()) file = join(file, "index.html");
       const body = await readFile(file);
-      res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" }).end(body);
+      const type = TYPES[extname(file)] ?? "application/octet-stream";
+      res.writeHead(200, { "content-type": type, ...mount.headers }).end(body);
     } catch {
       res.writeHead(404).end("not found");
     }
@@ -140,7 +157,11 @@ export default async function setup(project: TestProject): Promise<() => Promise
     build: { outDir: resolve(OUT, "dist-single"), emptyOutDir: true },
   });
   const dist = resolve(OUT, "dist");
-  const deck = await serve(dist, SUB_PATH);
+  const single = resolve(OUT, "dist-single");
+  const deck = await serve(dist, SUB_PATH, [
+    { dir: dist, prefix: "/csp/", headers: { "content-security-policy": CSP } },
+    { dir: single, prefix: "/single/", headers: {} },
+  ]);
   const host = await serve(dist, "/");
   let browser: BrowserServer | undefined;
   try {
