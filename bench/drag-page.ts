@@ -3,7 +3,8 @@
  * non-uniform knots, drawn at full resolution (24 samples per knot span, 24,000 in all) with the
  * deck's own figure toolkit. ?mode=full redraws everything on each move, for comparison.
  */
-import { controlPolygon, type XY } from "../src/figures/controlPolygon.js";
+import { draggablePoints } from "../src/figures/points.js";
+import type { XY } from "../src/figures/xy.js";
 import { curveLayer } from "../src/figures/curve.js";
 import { frame } from "../src/figures/frame.js";
 import type { Spline } from "../src/kernel/index.js";
@@ -29,11 +30,11 @@ const f = frame(document.getElementById("figure")!, {
 const spline = (): Spline => ({ degree: 3, knots, points });
 const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 24 });
 const times: number[] = [];
-const polygon = controlPolygon(f.layer("polygon"), {
+const polygon = draggablePoints(f.layer("polygon"), {
   x: f.x,
   y: f.y,
   radius: 3,
-  label: (i) => `point ${i + 1}`,
+  labelOf: (i) => `point ${i + 1}`,
   onMove(i, to) {
     const t0 = performance.now();
     points = points.map((p, j) => (j === i ? to : p));

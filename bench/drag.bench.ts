@@ -54,7 +54,10 @@ async function main(): Promise<void> {
     const times = await page.evaluate(() => (window as unknown as { __dragTimes: number[] }).__dragTimes);
     const label = mode === "changed" ? "deck figures (redraw what changed)" : "full redraw on every move";
     console.log(
-      `  ${label.padEnd(36)} handler median ${median(times).toFixed(2)} ms, 90th percentile ${quantile(times, 0.9).toFixed(2)} ms; all script ${((after - before) / MOVES).toFixed(2)} ms per move (${times.length} moves, ${samples.toLocaleString("en")} curve samples)`,
+      `  ${label.padEnd(36)} handler median ${median(times).toFixed(2)} ms, ` +
+        `90th percentile ${quantile(times, 0.9).toFixed(2)} ms; ` +
+        `all script ${((after - before) / MOVES).toFixed(2)} ms per move ` +
+        `(${times.length} moves, ${samples.toLocaleString("en")} curve samples)`,
     );
     await page.close();
   }

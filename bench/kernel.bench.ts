@@ -108,7 +108,8 @@ async function main(): Promise<void> {
   const rand = random(2026);
   const mpts = (ms: number) => PARAMETERS / ms / 1000; // million points per second
   console.log(
-    `Degree 3, plane curves, ${PARAMETERS.toLocaleString("en")} sorted parameters; median of at least ${MIN_RUNS} runs.`,
+    `Degree 3, plane curves, ${PARAMETERS.toLocaleString("en")} sorted parameters; ` +
+      `median of at least ${MIN_RUNS} runs.`,
   );
   console.log(`Node ${process.version}. Ratios compare contenders in this one run.\n`);
   const summary: string[] = [];
@@ -131,14 +132,17 @@ async function main(): Promise<void> {
     for (const r of results) {
       const ratio = fastestPeer.ms / r.ms;
       console.log(
-        `  ${r.name.padEnd(42)} ${mpts(r.ms).toFixed(2).padStart(8)} M points/s   ${ratio.toFixed(2).padStart(6)} x fastest peer`,
+        `  ${r.name.padEnd(42)} ${mpts(r.ms).toFixed(2).padStart(8)} M points/s   ` +
+          `${ratio.toFixed(2).padStart(6)} x fastest peer`,
       );
     }
     const cold = results[0]!;
     const hot = results[1]!;
     const coldRatio = fastestPeer.ms / cold.ms;
     summary.push(
-      `n = ${String(n).padEnd(5)} evaluateMany is ${coldRatio.toFixed(1)} x (new spline each run) and ${(fastestPeer.ms / hot.ms).toFixed(1)} x (same spline) the fastest peer, ${fastestPeer.name}: ${coldRatio >= TARGET ? "meets" : "MISSES"} the ${TARGET} x target`,
+      `n = ${String(n).padEnd(5)} evaluateMany is ${coldRatio.toFixed(1)} x (new spline each run) and ` +
+        `${(fastestPeer.ms / hot.ms).toFixed(1)} x (same spline) the fastest peer, ${fastestPeer.name}: ` +
+        `${coldRatio >= TARGET ? "meets" : "MISSES"} the ${TARGET} x target`,
     );
     console.log("");
   }

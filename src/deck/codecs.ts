@@ -158,11 +158,11 @@ export function flag(o: { what: string; initial?: boolean }): Codec<boolean> {
 
 function readList(text: string, separator: string, max: number): Result<number[]> {
   const entries = text.split(separator);
-  if (entries.length > max) return no(`has ${entries.length} entries; at most ${max} are allowed.`);
+  if (entries.length > max) return no(`has too many entries (${entries.length}); at most ${max} are allowed.`);
   const values: number[] = [];
   for (const [i, e] of entries.entries()) {
     const v = readNumber(e);
-    if (v === null) return no(`has entry ${i + 1} ("${shorten(e)}"), which is not a number.`);
+    if (v === null) return no(`cannot be read: entry ${i + 1} ("${shorten(e)}") is not a number.`);
     values.push(v);
   }
   return ok(values);
@@ -178,6 +178,13 @@ export interface ListOptions {
   /** Ends excluded from [min, max]. */
   open?: boolean;
   digits?: number;
+  /** A further rule on the whole list (for instance: knots that can be inserted one after another). */
+  refine?: (v: readonly number[]) => string | null;
+  /**
+   * Kept and written exactly as fractions where they are ones (knots: "1/3"); by default numbers
+   * are decimals (control values: "2.6").
+   */
+  exact?: boolean;
 }
 
 /** A list of numbers (control values, knots to insert): "1.2,3,1/2". */
@@ -187,22 +194,25 @@ export function numbers(o: ListOptions): Codec<readonly number[]> {
   const min = o.min ?? -MAX_MAGNITUDE;
   const max = o.max ?? MAX_MAGNITUDE;
   const howMany = lo === hi ? `${lo}` : `${lo} to ${hi}`;
+  const write = (x: number) => (o.exact === true ? writeNumber(x, digits) : String(round(x, digits)));
   return textCodec({
     what: o.what,
     initial: o.initial,
     parse: (text) => (text === "" ? ok([]) : readList(text, ",", Math.min(hi, MAX_LIST))),
-    format: (v) => v.map((x) => writeNumber(x, digits)).join(","),
+    format: (v) => v.map(write).join(","),
     check(v) {
       if (v.length < lo || v.length > hi) return no(`must have ${howMany} numbers; it has ${v.length}.`);
       for (const x of v) {
         if (!Number.isFinite(x)) return no("must hold numbers only.");
         const outside = o.open === true ? x <= min || x >= max : x < min || x > max;
         if (outside) {
-          const range = `${o.open === true ? "strictly " : ""}between ${writeNumber(min)} and ${writeNumber(max)}`;
-          return no(`must hold numbers ${range}; ${writeNumber(x)} is not.`);
+          const range = `${o.open === true ? "strictly " : ""}between ${write(min)} and ${write(max)}`;
+          return no(`must hold numbers ${range}; ${write(x)} is not.`);
         }
       }
-      return ok(v.map((x) => keep(x, digits)));
+      const kept = v.map((x) => (o.exact === true ? keep(x, digits) : round(x, digits)));
+      const problem = o.refine?.(kept) ?? null;
+      return problem === null ? ok(kept) : no(problem);
     },
   });
 }
@@ -233,12 +243,14 @@ export function points(o: PointsOptions): Codec<readonly XY[]> {
     initial: o.initial,
     parse(text) {
       const pairs = text.split(";");
-      if (pairs.length > Math.min(hi, MAX_LIST)) return no(`has ${pairs.length} points; at most ${hi} are allowed.`);
+      if (pairs.length > Math.min(hi, MAX_LIST)) {
+        return no(`has too many points (${pairs.length}); at most ${hi} are allowed.`);
+      }
       const out: XY[] = [];
       for (const [i, pair] of pairs.entries()) {
         const xy = pair.split(",").map(readNumber);
         if (xy.length !== 2 || xy[0] === null || xy[1] === null) {
-          return no(`has point ${i + 1} ("${shorten(pair)}"), which is not a pair of numbers x,y.`);
+          return no(`cannot be read: point ${i + 1} ("${shorten(pair)}") is not a pair of numbers x,y.`);
         }
         out.push([xy[0]!, xy[1]!]);
       }

@@ -20,7 +20,9 @@ export function parseHash(hash: string, stepCounts: readonly number[]): ParsedLo
   if (match === null) {
     return {
       ok: false,
-      message: `The link "#${raw}" is not one this deck understands: it expects #/slide or #/slide/step, such as #/2 or #/2/1.`,
+      message:
+        `The link "#${raw}" is not one this deck understands: ` +
+        "it expects #/slide or #/slide/step, such as #/2 or #/2/1.",
     };
   }
   const slide = Number(match[1]);

@@ -23,7 +23,9 @@ export function buildPrint(container: HTMLElement, slides: readonly Slide[]): nu
       body.className = "slide-body";
       const foot = document.createElement("footer");
       foot.className = "print-footer";
-      foot.textContent = `${i + 1} / ${slides.length}${spec.steps.length > 0 ? ` · step ${step} of ${spec.steps.length}${step > 0 ? `: ${spec.steps[step - 1]}` : ""}` : ""}`;
+      const name = step > 0 ? `: ${spec.steps[step - 1]}` : "";
+      const where = spec.steps.length > 0 ? ` · step ${step} of ${spec.steps.length}${name}` : "";
+      foot.textContent = `${i + 1} / ${slides.length}${where}`;
       page.append(h, body, foot);
       container.append(page);
       const env: SlideEnv = {

@@ -23,11 +23,12 @@ export function stepControls(steps: readonly string[], on: StepControlHandlers):
   root.className = "step-controls";
   root.setAttribute("role", "group");
   root.setAttribute("aria-label", "Steps of this slide");
+  const speeds = SPEEDS.map((s) => `<option value="${s}"${s === 1 ? " selected" : ""}>${s}×</option>`).join("");
   root.innerHTML = `
     <button type="button" class="step-back" aria-label="Previous step">◀</button>
     <button type="button" class="step-play" aria-label="Play the steps" aria-pressed="false">▶ Play</button>
     <button type="button" class="step-forward" aria-label="Next step">▶</button>
-    <label class="step-speed-label">speed <select class="step-speed">${SPEEDS.map((s) => `<option value="${s}"${s === 1 ? " selected" : ""}>${s}×</option>`).join("")}</select></label>
+    <label class="step-speed-label">speed <select class="step-speed">${speeds}</select></label>
     <input type="range" class="step-scrubber" min="0" max="${steps.length}" step="1" value="0" aria-label="Step">
     <span class="step-name" aria-live="off"></span>`;
   const back = root.querySelector<HTMLButtonElement>(".step-back")!;

@@ -26,6 +26,8 @@ export interface FrameOptions {
   label: string;
   /** Layers, back to front. */
   layers: readonly string[];
+  /** Nothing is drawn outside the figure's box (the class clip; default: drawings may overflow it). */
+  clip?: boolean;
 }
 
 export function frame(parent: HTMLElement, o: FrameOptions): Frame {
@@ -35,7 +37,8 @@ export function frame(parent: HTMLElement, o: FrameOptions): Frame {
     .attr("class", "figure")
     .attr("viewBox", `0 0 ${o.width} ${o.height}`)
     .attr("role", "img")
-    .attr("aria-label", o.label);
+    .attr("aria-label", o.label)
+    .classed("clip", o.clip === true);
   const x = scaleLinear()
     .domain(o.x)
     .range([m.left, o.width - m.right]);

@@ -24,6 +24,8 @@ interface FunctionFigureCommon {
   margin?: { top: number; right: number; bottom: number; left: number };
   /** More layers, drawn above the graph and the polygon, for the slide's own marks. */
   layers?: readonly string[];
+  /** Layers for the slide's own marks under the graph (over the axes and breakpoint lines). */
+  under?: readonly string[];
   /** How the control values look and are named (default name: "control value i at ξᵢ = ...: v"). */
   points?: PointStyle;
   /** How the polynomial pieces are drawn (default: each in its own colour). */
@@ -33,10 +35,6 @@ interface FunctionFigureCommon {
 /** Control values to look at only: not focusable, nothing to call back. */
 export interface ReadonlyFunctionFigureOptions extends FunctionFigureCommon {
   readonly: true;
-  /** @deprecated A read-only figure calls nothing back: leave it out. */
-  onChange?(values: number[]): void;
-  /** @deprecated A read-only figure calls nothing back: leave it out. */
-  onEnd?(): void;
 }
 
 /** Control values dragged up and down (or moved with the arrow keys). */
@@ -76,7 +74,7 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
     x: [0, 1],
     y: o.yDomain,
     label: "",
-    layers: ["axes", "breaks", "graph", "polygon", ...(o.layers ?? [])],
+    layers: ["axes", "breaks", ...(o.under ?? []), "graph", "polygon", ...(o.layers ?? [])],
     margin: o.margin ?? { top: 14, right: 16, bottom: 26, left: 40 },
   });
   const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yLabel: o.yLabel ?? "f", yTicks: 4 });

@@ -21,7 +21,18 @@ export interface KnotAxisOptions {
  * exact fraction where it is one; optionally the Greville abscissae and each breakpoint's defect.
  */
 export interface KnotAxis {
-  draw(knots: readonly number[], degree: number): void;
+  draw(knots: readonly number[], degree: number, show?: KnotAxisDraw): void;
+}
+
+/** What one draw of a knot axis shows besides the knots. */
+export interface KnotAxisDraw {
+  /**
+   * Show each interior breakpoint's defect and continuity (the option `defects` writes them).
+   * Default: hidden.
+   */
+  defects?: boolean;
+  /** Mark the two end knots (each a stack of D dots in the lecture's convention) in their own colour. */
+  ends?: boolean;
 }
 
 export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
@@ -39,7 +50,8 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
     });
   }
   return {
-    draw(knots, degree) {
+    draw(knots, degree, show = {}) {
+      stacks.classed("show-defects", show.defects === true);
       const runs = knotRuns(knots);
       const a = runs[0]!.value;
       const b = runs[runs.length - 1]!.value;
@@ -64,7 +76,8 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
           return e;
         })
         .attr("transform", (r) => `translate(${r2(o.x(r.value))},${y})`)
-        .attr("aria-label", (r) => `knot ${formatFraction(r.value)}, multiplicity ${r.multiplicity}`);
+        .attr("aria-label", (r) => `knot ${formatFraction(r.value)}, multiplicity ${r.multiplicity}`)
+        .classed("end-knot", (_r, i) => show.ends === true && (i === 0 || i === runs.length - 1));
       stack
         .selectAll<SVGCircleElement, number>("circle")
         .data((r) => Array.from({ length: r.multiplicity }, (_, i) => i))

@@ -29,10 +29,6 @@ interface PlaneFigureCommon {
 /** Points to look at only: not focusable, nothing to call back. */
 export interface ReadonlyPlaneFigureOptions extends PlaneFigureCommon {
   readonly: true;
-  /** @deprecated A read-only figure calls nothing back: leave it out. */
-  onMove?(i: number, to: XY): void;
-  /** @deprecated A read-only figure calls nothing back: leave it out. */
-  onEnd?(): void;
 }
 
 /** Points to drag, or to move with the arrow keys. */

@@ -20,6 +20,7 @@ export function qTex(ins: Insertion): string[] {
     .filter((w) => w.left !== w.right)
     .map(
       (w) =>
-        `q_${w.index + 1} = ${fractionTex(1 - w.weight)}\\, p_${w.left + 1} + ${fractionTex(w.weight)}\\, p_${w.right + 1}`,
+        `q_${w.index + 1} = ${fractionTex(1 - w.weight)}\\, p_${w.left + 1} + ` +
+        `${fractionTex(w.weight)}\\, p_${w.right + 1}`,
     );
 }

@@ -17,6 +17,14 @@ export const SMALL_VALUES: readonly number[] = [0.4, 2.4, 0.6, 1.8];
 export const PIECEWISE_KNOTS: readonly number[] = [0, 0, 0, 1, 1, 2, 3, 3, 3];
 export const PIECEWISE_VALUES: readonly number[] = [0.6, 2.6, 1.2, 2.8, 0.4, 1.6, 2.4];
 
+/** The cubic Bézier polygon of Re-Cap and The de Casteljau procedure (pages 13, 14). */
+export const RECAP_POINTS: readonly XY[] = [
+  [0.5, 0.5],
+  [1.5, 3.5],
+  [5.5, 3.6],
+  [7.5, 0.7],
+];
+
 /** The Bézier curve of some points: the degree n spline on [0 (n times), 1 (n times)]. */
 export function bezierSpline(points: readonly XY[]): Spline {
   return { degree: points.length - 1, knots: bezierKnots(points.length - 1), points };

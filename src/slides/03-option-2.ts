@@ -1,13 +1,18 @@
-import { controlPolygon, type XY } from "../figures/controlPolygon.js";
+import { points } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
+import { constrainToBox } from "../figures/constrain.js";
 import { curveLayer } from "../figures/curve.js";
 import { frame, r2 } from "../figures/frame.js";
 import { pieceColour } from "../figures/palette.js";
-import type { SlideSpec } from "../deck/types.js";
-import { derivativeAt, type Spline } from "../kernel/index.js";
-import { columns, para, pointsLink, reveal, toolbar } from "./layout.js";
+import { PLANE_BOX } from "../figures/planeFigure.js";
+import { draggablePoints } from "../figures/points.js";
+import { xy, type XY } from "../figures/xy.js";
+import { derivativeAt } from "../kernel/index.js";
+import { bezierSpline } from "../lecture/index.js";
+import { columns, para, toolbar } from "./layout.js";
 
 /** Three cubic Bezier pieces end to end: piece i has the points 3i..3i+3; p_1..p_4 are 0, 3, 6, 9. */
-const DEFAULT: XY[] = [
+const DEFAULT: readonly XY[] = [
   [0.4, 0.8],
   [1.0, 3.0],
   [2.0, 3.4],
@@ -20,17 +25,16 @@ const DEFAULT: XY[] = [
   [7.6, 1.2],
 ];
 const JUNCTIONS = [1, 2];
-const BEZIER = [0, 0, 0, 1, 1, 1];
 
-export type Continuity = "C1" | "G1" | "C0";
+type Continuity = "C1" | "G1" | "C0";
 
 /** The continuity at a junction from the two tangents there (each piece parameterised on [0, 1]). */
-export function continuityOf(left: readonly number[], right: readonly number[]): Continuity {
-  const scale = Math.max(1e-9, Math.hypot(left[0]!, left[1]!), Math.hypot(right[0]!, right[1]!));
-  const diff = Math.hypot(left[0]! - right[0]!, left[1]! - right[1]!);
+function continuityOf(left: XY, right: XY): Continuity {
+  const scale = Math.max(1e-9, Math.hypot(...left), Math.hypot(...right));
+  const diff = Math.hypot(left[0] - right[0], left[1] - right[1]);
   if (diff <= 1e-9 * scale) return "C1";
-  const cross = left[0]! * right[1]! - left[1]! * right[0]!;
-  const dot = left[0]! * right[0]! + left[1]! * right[1]!;
+  const cross = left[0] * right[1] - left[1] * right[0];
+  const dot = left[0] * right[0] + left[1] * right[1];
   return Math.abs(cross) <= 1e-9 * scale * scale && dot > 0 ? "G1" : "C0";
 }
 
@@ -40,42 +44,63 @@ const WORDS: Record<Continuity, string> = {
   C0: "only C⁰: the tangents point different ways",
 };
 
-export const option2: SlideSpec = {
+const fmt = (v: XY) => `(${v.map((x) => (Math.abs(x) < 5e-3 ? "0" : x.toFixed(2))).join(", ")})`;
+const inBox = (p: XY) =>
+  p[0] >= PLANE_BOX.x[0] && p[0] <= PLANE_BOX.x[1] && p[1] >= PLANE_BOX.y[0] && p[1] <= PLANE_BOX.y[1];
+
+/** Cubic piece i of the curve: the points 3i to 3i + 3. */
+const piece = (ps: readonly XY[], i: number) => bezierSpline(ps.slice(3 * i, 3 * i + 4));
+
+/** The tangents at junction j from the kernel: the left piece at its end, the right at its start. */
+const tangents = (ps: readonly XY[], j: number) => ({
+  left: xy(derivativeAt(piece(ps, j - 1), 1, 1)),
+  right: xy(derivativeAt(piece(ps, j), 0, 1)),
+});
+
+export const option2 = defineSlide({
   title: "Option 2",
   pages: "3-4",
   steps: ["C⁰: shared end points", "The tangents at each junction", "C¹ needs collinear neighbours, in proportion"],
-  build(root, ctx) {
+  state: {
+    p: points({ what: "the control polygon", initial: DEFAULT, box: PLANE_BOX }),
+  },
+  build({ root, state, set }) {
     const { text, figure } = columns(root, "figure");
     root.classList.add("dense");
     para(text, "Option 2: several Bézier curves $C_1, C_2, C_3$ joined end to end at $p_1, \\ldots, p_4$.");
-    para(text, "A good option, except that continuity at the junction points poses some problems.", 1);
     para(
       text,
-      "$C^0$-continuity is easy to impose: make the last control point of $C_1$ the first of $C_2$. Here they are one point, so dragging keeps $C^0$.",
-      1,
+      "A good option, except that continuity at the junction points poses some problems.",
+      "C⁰: shared end points",
     );
     para(
       text,
-      "At a junction, the end tangent of one piece meets the start tangent of the next (drawn at a third of their length).",
-      2,
+      "$C^0$-continuity is easy to impose: make the last control point of $C_1$ the first of $C_2$. Here they " +
+        "are one point, so dragging keeps $C^0$.",
+      "C⁰: shared end points",
     );
     para(
       text,
-      "$C^1$ needs them equal: the neighbours of the junction collinear with it, at equal distances. Drag one and watch it break.",
-      3,
+      "At a junction, the end tangent of one piece meets the start tangent of the next (drawn at a third of " +
+        "their length).",
+      "The tangents at each junction",
+    );
+    para(
+      text,
+      "$C^1$ needs them equal: the neighbours of the junction collinear with it, at equal distances. Drag one " +
+        "and watch it break.",
+      "C¹ needs collinear neighbours, in proportion",
     );
     const status = document.createElement("ul");
     status.className = "junction-status";
-    status.dataset.from = "3";
+    status.dataset.from = "C¹ needs collinear neighbours, in proportion";
     text.append(status);
 
-    let points = DEFAULT.map((p) => [...p] as XY);
-    let step = 0;
     const f = frame(figure, {
       width: 720,
       height: 420,
-      x: [0, 8],
-      y: [0, 4],
+      x: [...PLANE_BOX.x],
+      y: [...PLANE_BOX.y],
       label: "",
       layers: ["curves", "tangents", "polygon", "labels"],
       margin: { top: 12, right: 12, bottom: 12, left: 12 },
@@ -83,72 +108,72 @@ export const option2: SlideSpec = {
     const pieces = [0, 1, 2].map((i) =>
       curveLayer(f.layer("curves").append("g"), { x: f.x, y: f.y, samplesPerSpan: 64, className: `piece-${i}` }),
     );
-    const piece = (i: number): Spline => ({ degree: 3, knots: BEZIER, points: points.slice(3 * i, 3 * i + 4) });
-    const polygon = controlPolygon(f.layer("polygon"), {
+    const polygon = draggablePoints(f.layer("polygon"), {
       x: f.x,
       y: f.y,
-      clamp: { x: [0, 8], y: [0, 4] },
-      label: (i, p) =>
-        `${i % 3 === 0 ? `junction point p${i / 3 + 1}` : `control point ${i + 1}`} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
-      onMove(i, to) {
-        points = points.map((p, j) => (j === i ? to : p));
-        draw();
-      },
-      onEnd: () => ctx.stateChanged(),
+      constrain: constrainToBox(PLANE_BOX),
+      classOf: (i) => (i % 3 === 0 ? "junction" : null),
+      labelOf: (i, p) =>
+        `${i % 3 === 0 ? `junction point p${i / 3 + 1}` : `control point ${i + 1}`} ` +
+        `at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
+      onMove: (i, to) => set({ p: state().p.map((q, k) => (k === i ? to : q)) }),
     });
-    const tools = toolbar(figure, [
-      ...JUNCTIONS.map((j): [string, () => void, string] => [
+    const tools = toolbar(
+      figure,
+      JUNCTIONS.map((j): [string, () => void, string] => [
         `Make C¹ at p${j + 1}`,
         () => makeC1(j),
         `Move the point after p${j + 1} to mirror the one before it`,
       ]),
-      ["Reset", () => set(DEFAULT.map((p) => [...p] as XY)), "Back to the first picture"],
-    ]);
-    tools.dataset.from = "3";
+    );
+    tools.dataset.from = "C¹ needs collinear neighbours, in proportion";
+    const message = document.createElement("span");
+    message.className = "knot-message";
+    message.setAttribute("role", "status");
+    tools.append(message);
 
+    /** Mirrors the point before junction j through it, as the point after it: C¹ there. */
     function makeC1(j: number): void {
-      const at = points[3 * j]!;
-      const before = points[3 * j - 1]!;
-      set(points.map((p, k) => (k === 3 * j + 1 ? ([2 * at[0] - before[0], 2 * at[1] - before[1]] as XY) : p)));
-    }
-    function set(next: XY[]): void {
-      points = next;
-      draw();
-      ctx.stateChanged();
+      const ps = state().p;
+      const at = ps[3 * j]!;
+      const before = ps[3 * j - 1]!;
+      const mirror: XY = [2 * at[0] - before[0], 2 * at[1] - before[1]];
+      if (!inBox(mirror)) {
+        message.textContent =
+          `The mirror of the point before p${j + 1} falls outside the figure, at ${fmt(mirror)}: ` +
+          `drag that point closer to p${j + 1} first.`;
+        return;
+      }
+      const problem = set({ p: ps.map((p, k) => (k === 3 * j + 1 ? mirror : p)) });
+      message.textContent = problem === null ? "" : `The control polygon ${problem}`;
     }
 
-    /** The tangents at junction j from the kernel: the left piece at its end, the right at its start. */
-    const tangents = (j: number) => ({ left: derivativeAt(piece(j - 1), 1, 1), right: derivativeAt(piece(j), 0, 1) });
-
-    function draw(): void {
-      pieces.forEach((layer, i) => layer.draw(piece(i)));
-      polygon.draw(points);
-      f.layer("polygon")
-        .selectAll<SVGCircleElement, XY>("circle.handle")
-        .classed("junction", (_p, i) => i % 3 === 0);
-      const arrowsData =
-        step >= 2
-          ? JUNCTIONS.flatMap((j) => {
-              const { left, right } = tangents(j);
-              const at = points[3 * j]!;
-              // Drawn at a third of their length, so that they fit the figure.
-              return [
-                { from: at, d: left, colour: pieceColour(j - 1), key: `${j}l` },
-                { from: at, d: right, colour: pieceColour(j), key: `${j}r` },
-              ];
-            })
-          : [];
+    return ({ p }, step) => {
+      message.textContent = "";
+      pieces.forEach((layer, i) => layer.draw(piece(p, i)));
+      polygon.draw(p);
+      const arrows = step.from("The tangents at each junction")
+        ? JUNCTIONS.flatMap((j) => {
+            const { left, right } = tangents(p, j);
+            const at = p[3 * j]!;
+            return [
+              { from: at, d: left, colour: pieceColour(j - 1), key: `${j}l` },
+              { from: at, d: right, colour: pieceColour(j), key: `${j}r` },
+            ];
+          })
+        : [];
+      // Drawn at a third of their length, so that they fit the figure.
       f.layer("tangents")
-        .selectAll<SVGLineElement, (typeof arrowsData)[number]>("line.tangent")
-        .data(arrowsData, (a) => a.key)
+        .selectAll<SVGLineElement, (typeof arrows)[number]>("line.tangent")
+        .data(arrows, (a) => a.key)
         .join("line")
         .attr("class", "tangent")
         .attr("stroke", (a) => a.colour)
         .attr("x1", (a) => r2(f.x(a.from[0])))
         .attr("y1", (a) => r2(f.y(a.from[1])))
-        .attr("x2", (a) => r2(f.x(a.from[0] + a.d[0]! / 3)))
-        .attr("y2", (a) => r2(f.y(a.from[1] + a.d[1]! / 3)));
-      const labels = [0, 1, 2, 3].map((j) => ({ j, at: points[3 * j]! }));
+        .attr("x2", (a) => r2(f.x(a.from[0] + a.d[0] / 3)))
+        .attr("y2", (a) => r2(f.y(a.from[1] + a.d[1] / 3)));
+      const labels = [0, 1, 2, 3].map((j) => ({ j, at: p[3 * j]! }));
       f.layer("labels")
         .selectAll<SVGTextElement, (typeof labels)[number]>("text.junction-label")
         .data(labels)
@@ -158,33 +183,20 @@ export const option2: SlideSpec = {
         .attr("y", (l) => r2(f.y(l.at[1]) + 20))
         .text((l) => `p${l.j + 1}`);
       const verdicts = JUNCTIONS.map((j) => {
-        const { left, right } = tangents(j);
+        const { left, right } = tangents(p, j);
         return { j, c: continuityOf(left, right), left, right };
       });
       status.innerHTML = verdicts
         .map(
           ({ j, c, left, right }) =>
-            `<li data-junction="${j + 1}" data-continuity="${c}">At p${j + 1}: ${WORDS[c]} ${fmt(left)} and ${fmt(right)}</li>`,
+            `<li data-junction="${j + 1}" data-continuity="${c}">` +
+            `At p${j + 1}: ${WORDS[c]} ${fmt(left)} and ${fmt(right)}</li>`,
         )
         .join("");
       f.describe(
-        `Three cubic Bézier pieces joined at p2 and p3, with ${points.length} draggable control points. ${verdicts.map(({ j, c }) => `At p${j + 1}: ${WORDS[c]}.`).join(" ")}`,
+        `Three cubic Bézier pieces joined at p2 and p3, with ${p.length} draggable control points. ` +
+          verdicts.map(({ j, c }) => `At p${j + 1}: ${WORDS[c]}.`).join(" "),
       );
-    }
-
-    return {
-      show(k) {
-        step = k;
-        reveal(root, k);
-        draw();
-      },
-      ...pointsLink(
-        () => points,
-        (p) => (points = p),
-        DEFAULT,
-      ),
     };
   },
-};
-
-const fmt = (v: readonly number[]) => `(${v.map((x) => (Math.abs(x) < 5e-3 ? "0" : x.toFixed(2))).join(", ")})`;
+});

@@ -1,77 +1,74 @@
+import { numbers } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
+import { formatFraction } from "../figures/fraction.js";
 import { functionFigure } from "../figures/functionFigure.js";
-import type { SlideSpec } from "../deck/types.js";
+import { sub } from "../figures/knotAxis.js";
 import { breakpoints, distinctKnots, type Spline } from "../kernel/index.js";
-import { columns, para, reveal, toolbar, valuesLink } from "./layout.js";
+import { PIECEWISE_KNOTS, PIECEWISE_VALUES } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-/** Degree 3 on [0, 3]: breakpoints 0 < 1 < 2 < 3, defect 2 at 1 (C¹) and 1 at 2 (C²). */
-export const PIECEWISE_KNOTS = [0, 0, 0, 1, 1, 2, 3, 3, 3];
-export const PIECEWISE_VALUES = [0.6, 2.6, 1.2, 2.8, 0.4, 1.6, 2.4];
+const Y: [number, number] = [-0.5, 3.5];
 
-export const piecewisePolynomials: SlideSpec = {
+export const piecewisePolynomials = defineSlide({
   title: "Piece-wise Polynomials",
   pages: "4",
   steps: ["The breakpoints", "One polynomial on each interval"],
-  build(root, ctx) {
+  state: {
+    v: numbers({
+      what: "the control values",
+      initial: PIECEWISE_VALUES,
+      length: PIECEWISE_VALUES.length,
+      min: Y[0],
+      max: Y[1],
+    }),
+  },
+  build({ root, set }) {
     const { text, figure } = columns(root, "even");
     para(text, "Fix");
     const list = document.createElement("ul");
     text.append(list);
-    para(list, "a degree $D$,", 0, "li");
-    para(list, "a sequence $\\alpha_1 < \\alpha_2 < \\ldots < \\alpha_k$ of real numbers.", 1, "li");
+    para(list, "a degree $D$,", "", "li");
+    para(list, "a sequence $\\alpha_1 < \\alpha_2 < \\ldots < \\alpha_k$ of real numbers.", "The breakpoints", "li");
     para(
       text,
-      "A function $f : [\\alpha_1, \\alpha_k] \\to \\mathbb{R}$ is a piece-wise polynomial for the above data if there are polynomials $p_1(t), \\ldots, p_{k-1}(t)$ of degree at most $D$ such that $f(t) = p_i(t)$ whenever $t \\in [\\alpha_i, \\alpha_{i+1}]$.",
-      2,
+      "A function $f : [\\alpha_1, \\alpha_k] \\to \\mathbb{R}$ is a piece-wise polynomial for the above data " +
+        "if there are polynomials $p_1(t), \\ldots, p_{k-1}(t)$ of degree at most $D$ such that " +
+        "$f(t) = p_i(t)$ whenever $t \\in [\\alpha_i, \\alpha_{i+1}]$.",
+      "One polynomial on each interval",
     );
-    const caption = para(text, "", 2);
+    const caption = para(text, "", "One polynomial on each interval");
     caption.classList.add("caption");
-    let values = [...PIECEWISE_VALUES];
-    let step = 0;
-    const spline = (): Spline => ({ degree: 3, knots: PIECEWISE_KNOTS, points: values.map((v) => [v]) });
     const fig = functionFigure(figure, {
       width: 620,
       height: 380,
-      yDomain: [-0.5, 3.5],
-      onChange(v) {
-        values = v;
-        draw();
+      yDomain: Y,
+      onChange: (v) => {
+        message.textContent = set({ v }) ?? "";
       },
-      onEnd: () => ctx.stateChanged(),
     });
-    toolbar(figure, [
-      ["Reset", () => ((values = [...PIECEWISE_VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"],
-    ]);
+    const message = document.createElement("div");
+    message.className = "state-message";
+    message.setAttribute("role", "status");
+    figure.append(message);
 
-    function draw(): void {
-      const s = spline();
-      fig.draw(s);
-      fig.frame.svg
-        .classed("hide-breaks", step < 1)
-        .classed("hide-graph", step < 2)
-        .classed("hide-polygon", step < 2);
+    return ({ v }, step) => {
+      const s: Spline = { degree: 3, knots: PIECEWISE_KNOTS, points: v.map((x) => [x]) };
+      const pieces = step.from("One polynomial on each interval");
+      fig.draw(s, { visible: { breaks: step.from("The breakpoints"), graph: pieces, polygon: pieces } });
       const alphas = distinctKnots(s.knots, s.degree);
-      caption.textContent = `Here D = 3 and k = ${alphas.length}: α = (${alphas.join(", ")}), so ${alphas.length - 1} cubics p₁, …, p${"₀₁₂₃₄₅₆₇₈₉"[alphas.length - 1]}, each in its own colour. Drag the control values to change f.`;
+      const k = alphas.length;
+      const list = alphas.map(formatFraction).join(", ");
+      caption.textContent =
+        `Here D = 3 and k = ${k}: α = (${list}), so ${k - 1} cubics p₁, …, p${sub(k - 1)}, ` +
+        "each in its own colour. Drag the control values to change f.";
+      const joins = breakpoints(s.knots, s.degree)
+        .map((b) => `At ${formatFraction(b.value)} it is C${b.continuity}.`)
+        .join(" ");
       fig.frame.describe(
-        `The graph of a piece-wise cubic f on [${alphas[0]}, ${alphas[alphas.length - 1]}] with breakpoints ${alphas.join(", ")}: ${alphas.length - 1} pieces, each in its own colour${step < 2 ? " (shown from the next step)" : ""}; its ${values.length} control values can be dragged. ${breakpoints(
-          s.knots,
-          s.degree,
-        )
-          .map((b) => `At ${b.value} it is C${b.continuity}.`)
-          .join(" ")}`,
+        `The graph of a piece-wise cubic f on [${formatFraction(alphas[0]!)}, ${formatFraction(alphas[k - 1]!)}] ` +
+          `with breakpoints ${list}: ${k - 1} pieces, each in its own colour` +
+          `${pieces ? "" : " (shown from the next step)"}; its ${v.length} control values can be dragged. ${joins}`,
       );
-    }
-
-    return {
-      show(k) {
-        step = k;
-        reveal(root, k);
-        draw();
-      },
-      ...valuesLink(
-        () => values,
-        (v) => (values = v),
-        PIECEWISE_VALUES,
-      ),
     };
   },
-};
+});

@@ -1,15 +1,16 @@
+import { numbers } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { tex } from "../figures/math.js";
-import type { SlideSpec } from "../deck/types.js";
 import { countDimension, polynomialPieces, type Relation, type Spline } from "../kernel/index.js";
-import { columns, para, reveal, toolbar, valuesLink } from "./layout.js";
+import { SMALL, SMALL_VALUES } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-const KNOTS = [0, 0, 1, 2, 2];
-const DEGREE = 2;
-const VALUES = [0.4, 2.4, 0.6, 1.8];
+/** How far the control values go, up and down: the figure's y range. */
+const RANGE: [number, number] = [-0.5, 3];
 
 /** A relation as TeX: sum_j c_j a_j = sum_j c_j b_j, the way the lecture writes it. */
-export function relationTex(r: Relation): string {
+function relationTex(r: Relation): string {
   const side = (name: string) =>
     r.coefficients
       .map((c, j) => (c === 0 ? null : `${c === 1 ? "" : c}${name}_${j}`))
@@ -18,7 +19,7 @@ export function relationTex(r: Relation): string {
   return `${side("a")} = ${side("b")}`;
 }
 
-export const smallExample: SlideSpec = {
+export const smallExample = defineSlide({
   title: "Interpretation: A Small Example",
   pages: "9",
   steps: [
@@ -27,86 +28,88 @@ export const smallExample: SlideSpec = {
     "Relation (ii): the values agree at 1",
     "dim V = 6 − 2 = 4",
   ],
-  build(root, ctx) {
+  state: {
+    v: numbers({
+      what: "the control values",
+      initial: SMALL_VALUES,
+      length: SMALL_VALUES.length,
+      min: RANGE[0],
+      max: RANGE[1],
+    }),
+  },
+  build({ root, set }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
-    const count = countDimension(KNOTS, DEGREE);
+    const count = countDimension(SMALL.knots, SMALL.degree);
     const junction = count.junctions[0]!;
     const [value, slope] = [junction.relations[0]!, junction.relations[1]!];
     para(
       text,
-      "Let's look at $[0\\,0\\,1\\,2\\,2]$. $V([0\\,0\\,1\\,2\\,2])$ will denote the space of all piece-wise polynomial functions of degree 2 on $[0, 2]$ with defect 1 at 1.",
+      "Let's look at $[0\\,0\\,1\\,2\\,2]$. $V([0\\,0\\,1\\,2\\,2])$ will denote the space of all piece-wise " +
+        "polynomial functions of degree 2 on $[0, 2]$ with defect 1 at 1.",
     );
     para(
       text,
-      `Thus $V$ consists of two degree-2 polynomials $p_1 = a_0 + a_1 t + a_2 t^2$ and $p_2 = b_0 + b_1 t + b_2 t^2$: ${count.unknowns} variables.`,
-      1,
+      "Thus $V$ consists of two degree-2 polynomials $p_1 = a_0 + a_1 t + a_2 t^2$ and " +
+        `$p_2 = b_0 + b_1 t + b_2 t^2$: ${count.unknowns} variables.`,
+      "Six unknowns",
     );
     const rel = document.createElement("ol");
     rel.className = "relations";
     rel.setAttribute("type", "i");
     text.append(rel);
     const li1 = document.createElement("li");
-    li1.dataset.from = "2";
+    li1.dataset.from = "Relation (i): the slopes agree at 1";
     li1.innerHTML = `${tex("p_1'(1) = p_2'(1)")}, that is ${tex(relationTex(slope))}`;
     const li2 = document.createElement("li");
-    li2.dataset.from = "3";
+    li2.dataset.from = "Relation (ii): the values agree at 1";
     li2.innerHTML = `${tex("p_1(1) = p_2(1)")}, that is ${tex(relationTex(value))}`;
     rel.append(li1, li2);
     para(
       text,
-      `So there are ${count.unknowns} variables and ${count.relations} relations between them: the dimension of $V$ is ${count.unknowns} − ${count.relations} = ${count.dimension}.`,
-      4,
+      `So there are ${count.unknowns} variables and ${count.relations} relations between them: the dimension ` +
+        `of $V$ is ${count.unknowns} − ${count.relations} = ${count.dimension}.`,
+      "dim V = 6 − 2 = 4",
     ).classList.add("count-sum");
-    const live = para(text, "", 1);
+    const live = para(text, "", "Six unknowns");
     live.classList.add("caption");
 
-    let values = [...VALUES];
-    const spline = (): Spline => ({ degree: DEGREE, knots: KNOTS, points: values.map((v) => [v]) });
+    const message = document.createElement("p");
+    message.className = "knot-message";
+    message.setAttribute("role", "status");
     const fig = functionFigure(figure, {
       width: 620,
       height: 380,
-      yDomain: [-0.5, 3],
+      yDomain: RANGE,
       onChange(v) {
-        values = v;
-        draw();
+        message.textContent = set({ v }) ?? "";
       },
-      onEnd: () => ctx.stateChanged(),
     });
     para(
       figure,
-      `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics stay joined, with equal slope, at 1.`,
+      `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics stay ` +
+        "joined, with equal slope, at 1.",
     ).classList.add("caption");
-    toolbar(figure, [
-      ["Reset", () => ((values = [...VALUES]), draw(), ctx.stateChanged()), "Back to the first picture"],
-    ]);
+    figure.append(message);
 
-    function draw(): void {
-      const s = spline();
+    return ({ v }) => {
+      const s: Spline = { degree: SMALL.degree, knots: SMALL.knots, points: v.map((x) => [x]) };
       fig.draw(s);
       const [p1, p2] = polynomialPieces(s);
       const a = p1!.coefficients.map((c) => c[0]!);
       const b = p2!.coefficients.map((c) => c[0]!);
       const lhs = (r: Relation, x: number[]) => r.coefficients.reduce((acc, c, j) => acc + c * x[j]!, 0);
+      // Three decimals; a rounding error in the last bits is no "-0.000".
       const n = (x: number) => (Math.abs(x) < 5e-13 ? 0 : x).toFixed(3);
       live.innerHTML =
         `Now ${tex(`a = (${a.map(n).join(", ")})`)} and ${tex(`b = (${b.map(n).join(", ")})`)}: ` +
-        `${tex(relationTex(slope))} reads ${n(lhs(slope, a))} = ${n(lhs(slope, b))}, and ${tex(relationTex(value))} reads ${n(lhs(value, a))} = ${n(lhs(value, b))}.`;
+        `${tex(relationTex(slope))} reads ${n(lhs(slope, a))} = ${n(lhs(slope, b))}, and ` +
+        `${tex(relationTex(value))} reads ${n(lhs(value, a))} = ${n(lhs(value, b))}.`;
       fig.frame.describe(
-        `A function in V([0,0,1,2,2]): p1 = ${a.map(n).join(" + ")} t-powers on [0, 1], p2 = ${b.map(n).join(" + ")} on [1, 2]; values and slopes agree at 1. Its 4 control values can be dragged.`,
+        `A function in V([0,0,1,2,2]): p1 = ${a.map(n).join(" + ")} t-powers on [0, 1], p2 = ` +
+          `${b.map(n).join(" + ")} on [1, 2]; values and slopes agree at 1. ` +
+          `Its ${count.dimension} control values can be dragged.`,
       );
-    }
-
-    return {
-      show(k) {
-        reveal(root, k);
-        draw();
-      },
-      ...valuesLink(
-        () => values,
-        (v) => (values = v),
-        VALUES,
-      ),
     };
   },
-};
+});

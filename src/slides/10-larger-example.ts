@@ -1,145 +1,177 @@
-import { functionFigure } from "../figures/functionFigure.js";
+import { numbers } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
+import { functionFigure } from "../figures/functionFigure.js";
 import { insertField } from "../figures/insertField.js";
 import { knotAxis } from "../figures/knotAxis.js";
-import type { SlideSpec } from "../deck/types.js";
-import { SplineError, dimension, evaluateMany, insertKnot, type Spline } from "../kernel/index.js";
-import { columns, linkNumber, para, reveal, toolbar } from "./layout.js";
+import { checkInsertion, dimension, evaluateMany, insertKnot, type Spline } from "../kernel/index.js";
+import { A, B, O, O_VALUES, addedKnots, agreement } from "../lecture/index.js";
+import { columns, para, toolbar } from "./layout.js";
 
-const O = [0, 0, 0, 2, 4, 4, 4];
-const VALUES = [0.5, 2.6, 0.8, 2.9, 1.3];
+const base: Spline = { degree: O.degree, knots: O.knots, points: O_VALUES.map((v) => [v]) };
+const [low, high] = [O.knots[0]!, O.knots[O.knots.length - 1]!];
 /** The lecture's chain: O, then A = O + 2, then B = A + 1. */
-const LECTURE = [2, 1];
+const LECTURE = [...addedKnots(O.knots, A.knots)!, ...addedKnots(A.knots, B.knots)!];
+/** The most knots a reader's chain may insert into O (the link's `ins` holds at most this many). */
+const MAX_INSERTIONS = 12;
 
-export const largerExample: SlideSpec = {
+/** The splines O, O + ts[0], O + ts[0] + ts[1], ...: the knots must be insertable one after another. */
+function chainOf(ts: readonly number[]): Spline[] {
+  const splines = [base];
+  for (const t of ts) splines.push(insertKnot(splines[splines.length - 1]!, t).spline);
+  return splines;
+}
+
+/** Why the knots cannot be inserted into O one after another, or null when they can. */
+function chainProblem(ts: readonly number[]): string | null {
+  let s = base;
+  for (const t of ts) {
+    const problem = checkInsertion(s, t)[0];
+    if (problem !== undefined) return `cannot be inserted into O one after another: ${problem.message}`;
+    s = insertKnot(s, t).spline;
+  }
+  return null;
+}
+
+/** The lecture's name of the spline after the first i insertions of ts, when they are the lecture's. */
+function nameOf(ts: readonly number[], i: number): string {
+  if (i === 0) return "O";
+  const lectures = i <= LECTURE.length && ts.slice(0, i).every((t, j) => t === LECTURE[j]);
+  return lectures ? (i === 1 ? "A" : "B") : "";
+}
+
+export const largerExample = defineSlide({
   title: "Pictorially, a larger example",
   pages: "10",
   steps: ["Insert 2: O becomes A", "Insert 1: A becomes B", "dim V = length − D + 1"],
-  build(root, ctx) {
+  state: {
+    ins: numbers({
+      exact: true,
+      what: "the inserted knots",
+      initial: [],
+      length: [0, MAX_INSERTIONS],
+      min: low,
+      max: high,
+      open: true,
+      digits: 6,
+      refine: chainProblem,
+    }),
+  },
+  build({ root, set }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(
       text,
-      "Start from $V(O)$, $O = [0,0,0,2,4,4,4]$, and a function in it. Insert knots one at a time; click the knot axis to insert one where you like.",
+      "Start from $V(O)$, $O = [0,0,0,2,4,4,4]$, and a function in it. Insert knots one at a time; click the " +
+        "knot axis to insert one where you like.",
     );
     const table = document.createElement("table");
     table.className = "insert-table";
     text.append(table);
+    const yours = para(text, "");
+    yours.classList.add("caption");
     para(
       text,
-      "Each insertion adds exactly one control point, and the function stays the same: the same function, now written in a space with one more dimension.",
-      1,
+      "Each insertion adds exactly one control point, and the function stays the same: the same function, now " +
+        "written in a space with one more dimension.",
+      "Insert 2: O becomes A",
     );
     para(
       text,
-      "Thus by an insertion of a knot, the dimension increases by exactly 1. It is easy to show now that $\\dim V(A) = \\mathrm{length}(A) - D + 1$.",
-      3,
+      "Thus by an insertion of a knot, the dimension increases by exactly 1. It is easy to show now that " +
+        "$\\dim V(A) = \\mathrm{length}(A) - D + 1$.",
+      "dim V = length − D + 1",
     );
-    const message = para(text, "", 0);
-    message.classList.add("knot-message");
-    message.setAttribute("role", "status");
 
-    let mine: number[] = [];
-    let step = 0;
-    const base: Spline = { degree: 3, knots: O, points: VALUES.map((v) => [v]) };
-    /** The chain of splines on screen: O, the lecture's insertions up to this step, then the reader's. */
-    const inserted = () => [...LECTURE.slice(0, Math.min(step, 2)), ...mine];
-    /** Insertions that cannot be made (a knot already D times) are left out, and said so. */
-    const chain = (): Spline[] => {
-      const splines = [base];
-      for (const t of inserted()) {
-        try {
-          splines.push(insertKnot(splines[splines.length - 1]!, t).spline);
-        } catch {
-          splines.push(splines[splines.length - 1]!);
-        }
-      }
-      return splines;
-    };
     const fig = functionFigure(figure, {
       width: 620,
       height: 320,
       yDomain: [-0.5, 3.5],
       readonly: true,
-      onChange: () => {},
+      under: ["ghost"],
     });
-    const ghost = fig.frame.layer("graph").insert("path", ":first-child").attr("class", "ghost-graph");
+    const ghost = fig.frame.layer("ghost").append("path").attr("class", "ghost-graph");
     const axisFrame = frame(figure, {
       width: 620,
       height: 70,
-      x: [0, 4],
+      x: [low, high],
       y: [0, 1],
       label: "The knot axis: click it to insert a knot",
       layers: ["axis"],
       margin: { top: 8, right: 16, bottom: 8, left: 40 },
     });
+    const message = document.createElement("p");
+    message.className = "knot-message";
+    message.setAttribute("role", "status");
+    /** The knots inserted into O that the table shows now: the lecture's up to this step, or the reader's. */
+    let shown: readonly number[] = [];
+    /** Inserts t after the knots shown: the reader's chain starts from what is on screen. */
+    const insert = (t: number): string | null => {
+      const last = chainOf(shown)[shown.length]!;
+      const problem = checkInsertion(last, t)[0]?.message ?? null;
+      if (problem !== null) return problem;
+      if (shown.length >= MAX_INSERTIONS) {
+        return `At most ${MAX_INSERTIONS} knots can be inserted here; Reset starts again from O.`;
+      }
+      return set({ ins: [...shown, t] });
+    };
     const axis = knotAxis(axisFrame.layer("axis"), {
       x: axisFrame.x,
       baseline: 44,
-      onPick: (t) => insert(Math.round(t * 20) / 20),
+      onPick: (t) => {
+        message.textContent = insert(Math.round(t * 20) / 20) ?? "";
+      },
     });
-    axisFrame.svg.classed("pickable", true);
-    const tools = toolbar(figure, [["Reset", () => ((mine = []), draw(), ctx.stateChanged()), "Back to O"]]);
-    insertField(tools, (t) => (insert(t), null));
-
-    function insert(t: number): void {
-      const last = chain()[chain().length - 1]!;
-      try {
-        insertKnot(last, t);
-      } catch (e) {
-        message.textContent = e instanceof SplineError ? e.message : String(e);
-        return;
-      }
+    const tools = toolbar(figure, []);
+    insertField(tools, (t) => {
       message.textContent = "";
-      mine = [...mine, t];
-      draw();
-      ctx.stateChanged();
-    }
+      return insert(t);
+    });
+    figure.append(message);
+    const samples = Array.from({ length: 161 }, (_, i) => low + ((high - low) * i) / 160);
+    const before = evaluateMany(base, samples);
 
-    function draw(): void {
-      const splines = chain();
+    return ({ ins }, step) => {
+      const lectures = step.from("Insert 1: A becomes B") ? 2 : step.from("Insert 2: O becomes A") ? 1 : 0;
+      // The reader's chain, once there is one, stands alone: the steps no longer add the lecture's rows to it.
+      shown = ins.length > 0 ? ins : LECTURE.slice(0, lectures);
+      const splines = chainOf(shown);
       const current = splines[splines.length - 1]!;
       fig.draw(current);
-      axisFrame.x.domain([0, 4]);
-      axis.draw(current.knots, current.degree);
-      const ts = Array.from({ length: 161 }, (_, i) => (4 * i) / 160);
-      const before = evaluateMany(base, ts);
-      const after = evaluateMany(current, ts);
-      let gap = 0;
-      ts.forEach((_, i) => (gap = Math.max(gap, Math.abs(after[i]! - before[i]!))));
+      // The first function, as drawn before any insertion (the figure's scales are set by its draw).
       ghost.attr(
         "d",
-        ts.map((t, i) => `${i === 0 ? "M" : "L"}${r2(fig.frame.x(t))},${r2(fig.frame.y(before[i]!))}`).join(""),
+        samples.map((t, i) => `${i === 0 ? "M" : "L"}${r2(fig.frame.x(t))},${r2(fig.frame.y(before[i]!))}`).join(""),
       );
+      axis.draw(current.knots, current.degree);
+      const after = evaluateMany(current, samples);
+      let gap = 0;
+      for (let i = 0; i < samples.length; i++) gap = Math.max(gap, Math.abs(after[i]! - before[i]!));
       const rows = splines.map((s, i) => {
-        const t = i === 0 ? "" : formatFraction(inserted()[i - 1]!);
-        const skipped = i > 0 && s === splines[i - 1];
-        const name = i === 0 ? "O" : i === 1 && step >= 1 ? "A" : i === 2 && step >= 2 ? "B" : "";
-        return `<tr class="${i === splines.length - 1 && i > 0 ? "new" : ""}"><td>${name}</td><td>${t === "" ? "" : skipped ? `${t}: already 3 times, left out` : `+ ${t}`}</td><td class="knots">[${s.knots.map(formatFraction).join(",")}]</td><td>${s.knots.length}</td><td>${dimension(s.knots, s.degree)}</td></tr>`;
+        const added = i === 0 ? "" : `+ ${formatFraction(shown[i - 1]!)}`;
+        const latest = i > 0 && i === splines.length - 1 ? "new" : "";
+        return (
+          `<tr class="${latest}"><td>${nameOf(shown, i)}</td><td>${added}</td>` +
+          `<td class="knots">[${s.knots.map(formatFraction).join(",")}]</td><td>${s.knots.length}</td>` +
+          `<td>${dimension(s.knots, s.degree)}</td></tr>`
+        );
       });
-      table.innerHTML = `<thead><tr><th scope="col"></th><th scope="col">inserted</th><th scope="col">knot vector</th><th scope="col">length</th><th scope="col">dim V</th></tr></thead><tbody>${rows.join("")}</tbody>`;
+      table.innerHTML =
+        `<thead><tr><th scope="col"></th><th scope="col">inserted</th><th scope="col">knot vector</th>` +
+        `<th scope="col">length</th><th scope="col">dim V</th></tr></thead><tbody>${rows.join("")}</tbody>`;
+      yours.textContent =
+        ins.length === 0
+          ? ""
+          : `These are your insertions into O, ${ins.length} of at most ${MAX_INSERTIONS}; the steps leave ` +
+            `them as they are. Reset brings back the lecture's: ${LECTURE.map(formatFraction).join(", then ")}.`;
+      yours.hidden = ins.length === 0;
+      const n = splines.length - 1;
       fig.frame.describe(
-        `A cubic spline function after ${splines.length - 1} insertion${splines.length === 2 ? "" : "s"}: knot vector [${current.knots.map(formatFraction).join(", ")}], ${current.points.length} control values; it differs from the first by at most ${gap.toExponential(1)}.`,
+        `A cubic spline function after ${n} insertion${n === 1 ? "" : "s"}: knot vector ` +
+          `[${current.knots.map(formatFraction).join(", ")}], ${current.points.length} control values; ` +
+          `compared with the first at ${samples.length} points it is ${agreement(gap)}.`,
       );
-    }
-
-    return {
-      show(k) {
-        step = k;
-        reveal(root, k);
-        draw();
-      },
-      state: () => (mine.length === 0 ? {} : { ins: mine.join(",") }),
-      restore(params) {
-        const ins = params.get("ins");
-        const ts = ins === null ? [] : ins.split(",").map(linkNumber);
-        if (ts.some((t) => t === null || t <= 0 || t >= 4))
-          return "The inserted knots in this link could not be read (numbers strictly between 0 and 4); the slide keeps its own.";
-        // Knots that cannot be inserted (already 3 times) are shown as left out, in the table.
-        mine = ts as number[];
-        return null;
-      },
     };
   },
-};
+});

@@ -1,54 +1,61 @@
-import { knotEditor, type KnotVectorValue } from "../figures/knotEditor.js";
+import { knotVector } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { frame } from "../figures/frame.js";
 import { knotAxis } from "../figures/knotAxis.js";
-import type { SlideSpec } from "../deck/types.js";
+import { knotField } from "../figures/knotField.js";
 import { dimension } from "../kernel/index.js";
-import { describeSpace } from "../lecture/describe.js";
-import { EXAMPLES } from "./08-knot-vector.js";
-import { columns, knotVectorLink, para, reveal } from "./layout.js";
+import { A, B, O, S, addedKnots, describeSpace, type NamedKnots } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-const NAMES = ["S", "O", "A", "B"];
+const STEPS = ["V(S)", "V(O)", "V(A)", "V(B)", "V(O) ⊂ V(A) ⊂ V(B)"] as const;
+/** The lecture's four spaces, each shown at its own step. */
+const SPACES: readonly (readonly [NamedKnots, (typeof STEPS)[number]])[] = [
+  [S, "V(S)"],
+  [O, "V(O)"],
+  [A, "V(A)"],
+  [B, "V(B)"],
+];
 
-/** The knots of `bigger` that `smaller` lacks (as a multiset), or null if smaller is not inside it. */
-export function addedKnots(smaller: readonly number[], bigger: readonly number[]): number[] | null {
-  const rest = [...bigger];
-  for (const k of smaller) {
-    const i = rest.indexOf(k);
-    if (i < 0) return null;
-    rest.splice(i, 1);
-  }
-  return rest;
-}
-
-export const moreExamples: SlideSpec = {
+export const moreExamples = defineSlide({
   title: "Interpretation: More Examples",
   pages: "11",
-  steps: ["V(S)", "V(O)", "V(A)", "V(B)", "V(O) ⊂ V(A) ⊂ V(B)"],
-  build(root, ctx) {
+  steps: STEPS,
+  state: {
+    knots: knotVector({ initial: { knots: [0, 0, 1, 1, 2, 3, 3], degree: 2 } }),
+  },
+  build({ root, set }) {
     const { text, figure } = columns(root, "figure");
     root.classList.add("dense");
-    para(text, "What each knot vector's space is, in words, and its dimension from the kernel.");
-    const chain = para(text, "", 5);
+    para(text, "What each knot vector's space is, in words, and its dimension, counted from the knot vector.");
+    const chain = para(text, "", "V(O) ⊂ V(A) ⊂ V(B)");
     chain.classList.add("count-sum");
-    para(text, "Adding knots only adds freedom: each space lies inside the next.", 5);
+    para(text, "Adding knots only adds freedom: each space lies inside the next.", "V(O) ⊂ V(A) ⊂ V(B)");
     const chainHolder = document.createElement("div");
-    chainHolder.dataset.from = "5";
+    chainHolder.dataset.from = "V(O) ⊂ V(A) ⊂ V(B)";
     text.append(chainHolder);
-    const examples = NAMES.map((n) => EXAMPLES.find((e) => e.name === n)!);
+
     const table = document.createElement("table");
     table.className = "examples-table more-examples";
-    table.innerHTML = `<thead><tr><th scope="col"></th><th scope="col">knot vector</th><th scope="col">the space</th><th scope="col">dim</th></tr></thead><tbody>${examples
-      .map(
-        (e, i) =>
-          `<tr data-from="${i + 1}"><th scope="row">V(${e.name})</th><td class="knots">[${e.knots.join("")}]</td><td>${describeSpace(e.knots, e.degree)}</td><td>${dimension(e.knots, e.degree)}</td></tr>`,
-      )
-      .join("")}</tbody>`;
+    table.innerHTML =
+      `<thead><tr><th scope="col"></th><th scope="col">knot vector</th><th scope="col">the space</th>` +
+      `<th scope="col">dim</th></tr></thead>`;
+    const body = document.createElement("tbody");
+    for (const [e, from] of SPACES) {
+      const row = document.createElement("tr");
+      row.dataset.from = from;
+      row.innerHTML =
+        `<th scope="row">V(${e.name})</th><td class="knots">[${e.knots.join("")}]</td>` +
+        `<td>${describeSpace(e.knots, e.degree)}</td><td>${dimension(e.knots, e.degree)}</td>`;
+      body.append(row);
+    }
+    table.append(body);
     figure.append(table);
-    const [, O, A, B] = examples;
-    const plus = (small: KnotVectorValue, big: KnotVectorValue) =>
-      addedKnots(small.knots, big.knots)!.map(formatFraction).join(", ");
-    chain.textContent = `V(O) ⊂ V(A) ⊂ V(B): A is O with the knot ${plus(O!, A!)} added, B is A with ${plus(A!, B!)} added, and the dimensions grow ${dimension(O!.knots, 3)}, ${dimension(A!.knots, 3)}, ${dimension(B!.knots, 3)}.`;
+    const plus = (small: NamedKnots, big: NamedKnots) => addedKnots(small.knots, big.knots)!.map(formatFraction);
+    chain.textContent =
+      `V(O) ⊂ V(A) ⊂ V(B): A is O with the knot ${plus(O, A).join(", ")} added, B is A with ` +
+      `${plus(A, B).join(", ")} added, and the dimensions grow ${dimension(O.knots, O.degree)}, ` +
+      `${dimension(A.knots, A.degree)}, ${dimension(B.knots, B.degree)}.`;
 
     // The chain drawn: O, A and B on three knot axes, each added knot marked.
     const cf = frame(chainHolder, {
@@ -60,22 +67,23 @@ export const moreExamples: SlideSpec = {
       layers: ["rows"],
       margin: { top: 10, right: 20, bottom: 10, left: 60 },
     });
-    [O!, A!, B!].forEach((ex, i) => {
+    [O, A, B].forEach((ex, i, all) => {
+      const baseline = 56 + i * 90;
       const g = cf.layer("rows").append("g").attr("class", "chain-row");
-      knotAxis(g, { x: cf.x, baseline: 56 + i * 90 }).draw(ex.knots, ex.degree);
+      knotAxis(g, { x: cf.x, baseline }).draw(ex.knots, ex.degree);
       g.append("text")
         .attr("class", "chain-name")
         .attr("x", 6)
-        .attr("y", 56 + i * 90 - 4)
+        .attr("y", baseline - 4)
         .text(`V(${ex.name})`);
-      const added = i === 0 ? [] : addedKnots([O!, A!, B!][i - 1]!.knots, ex.knots)!;
+      const added = i === 0 ? [] : addedKnots(all[i - 1]!.knots, ex.knots)!;
       g.selectAll("text.added")
         .data(added)
         .join("text")
         .attr("class", "added")
         .attr("text-anchor", "middle")
         .attr("x", (k) => cf.x(k))
-        .attr("y", 56 + i * 90 - 44)
+        .attr("y", baseline - 44)
         .text((k) => `+${formatFraction(k)}`);
     });
     cf.describe(chain.textContent);
@@ -84,33 +92,19 @@ export const moreExamples: SlideSpec = {
     yours.className = "your-vector";
     const heading = document.createElement("h3");
     heading.textContent = "Your own knot vector";
+    const field = knotField({ examples: [], input: (knots) => set({ knots }) });
     const answer = document.createElement("p");
     answer.className = "your-answer";
     answer.setAttribute("aria-live", "polite");
-    const DEFAULT: KnotVectorValue = { knots: [0, 0, 1, 1, 2, 3, 3], degree: 2 };
-    let value: KnotVectorValue = DEFAULT;
-    const editor = knotEditor({
-      initial: DEFAULT,
-      examples: [],
-      onChange(v) {
-        value = v;
-        draw();
-        ctx.stateChanged();
-      },
-    });
-    yours.append(heading, editor.element, answer);
+    yours.append(heading, field.element, answer);
     figure.append(yours);
 
-    function draw(): void {
-      answer.textContent = `V([${value.knots.join(",")}]) is ${describeSpace(value.knots, value.degree)}; its dimension is ${value.knots.length} − ${value.degree} + 1 = ${dimension(value.knots, value.degree)}.`;
-    }
-    draw();
-
-    return {
-      show(k) {
-        reveal(root, k);
-      },
-      ...knotVectorLink(editor, DEFAULT),
+    return ({ knots: value }, _step, how) => {
+      field.show(value, how.cause === "load");
+      const { knots, degree } = value;
+      answer.textContent =
+        `V([${knots.map(formatFraction).join(",")}]) is ${describeSpace(knots, degree)}; its dimension is ` +
+        `${knots.length} − ${degree} + 1 = ${dimension(knots, degree)}.`;
     };
   },
-};
+});

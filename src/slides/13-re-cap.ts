@@ -1,52 +1,50 @@
-import { planeFigure } from "../figures/planeFigure.js";
+import { points } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
 import { axes } from "../figures/axes.js";
 import { basisGraph } from "../figures/basisGraph.js";
-import type { XY } from "../figures/controlPolygon.js";
 import { frame } from "../figures/frame.js";
-import type { SlideSpec } from "../deck/types.js";
-import { bezierKnots } from "./12-greville-abscissa.js";
-import { columns, para, pointsLink } from "./layout.js";
+import { PLANE_BOX, planeFigure } from "../figures/planeFigure.js";
+import type { XY } from "../figures/xy.js";
+import { RECAP_POINTS, bezierKnots, bezierSpline } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-const POINTS: XY[] = [
-  [0.5, 0.5],
-  [1.5, 3.5],
-  [5.5, 3.6],
-  [7.5, 0.7],
-];
-
-export const reCap: SlideSpec = {
+export const reCap = defineSlide({
   title: "Re-Cap",
   pages: "13",
   steps: [],
-  build(root, ctx) {
+  state: {
+    p: points({ what: "the control points", initial: RECAP_POINTS, box: PLANE_BOX }),
+  },
+  build({ root, set, state }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(
       text,
-      "The Bézier case in one picture: a cubic Bézier curve, its control polygon $P = [p_0, p_1, p_2, p_3]$, and the Bernstein basis $B_0^3, \\ldots, B_3^3$.",
+      "The Bézier case in one picture: a cubic Bézier curve, its control polygon $P = [p_0, p_1, p_2, p_3]$, " +
+        "and the Bernstein basis $B_0^3, \\ldots, B_3^3$.",
     );
     para(
       text,
-      "The curve is $f(t) = \\sum_i p_i B_i^3(t)$: each control point is weighted by its basis function. Point at a basis function to find its control point; drag the points.",
+      "The curve is $f(t) = \\sum_i p_i B_i^3(t)$: each control point is weighted by its basis function. " +
+        "Point at a basis function to find its control point; drag the points.",
     );
     const basisHolder = document.createElement("div");
     text.append(basisHolder);
-    let points = POINTS.map((p) => [...p] as XY);
     const knots = bezierKnots(3);
-    const {
-      frame: f,
-      curve,
-      polygon,
-    } = planeFigure(figure, {
+    /** The basis function pointed at (a hover, which the link does not keep), and its control point. */
+    let focused: number | null = null;
+    const fig = planeFigure(figure, {
       height: 440,
       samplesPerSpan: 80,
       name: (i) => `p${i}`,
       onMove(i, to) {
-        points = points.map((p, j) => (j === i ? to : p));
-        draw();
+        const p = state().p.map((q, j): XY => (j === i ? to : q));
+        message.textContent = set({ p }) ?? "";
       },
-      onEnd: () => ctx.stateChanged(),
     });
+    const message = para(figure, "");
+    message.classList.add("knot-message");
+    message.setAttribute("role", "status");
     const bf = frame(basisHolder, {
       width: 520,
       height: 230,
@@ -57,34 +55,25 @@ export const reCap: SlideSpec = {
       margin: { top: 12, right: 16, bottom: 24, left: 36 },
     });
     const ax = axes(bf.layer("axes"), { x: bf.x, y: bf.y, yTicks: [0, 1], yLabel: "Bᵢ³" });
+    const paint = (p: readonly XY[]) => {
+      graph.highlight(focused);
+      fig.draw(bezierSpline(p), { points: { highlight: focused === null ? [] : [focused] } });
+    };
     const graph = basisGraph(bf.layer("basis"), {
       x: bf.x,
       y: bf.y,
       onFocus(i) {
-        graph.highlight(i);
-        f.layer("polygon")
-          .selectAll<SVGCircleElement, XY>("circle.handle")
-          .classed("focus", (_p, j) => j === i);
+        focused = i;
+        paint(state().p);
       },
     });
 
-    function draw(): void {
-      curve.draw({ degree: 3, knots, points });
-      polygon.draw(points);
+    return ({ p }) => {
       ax.draw();
       graph.draw(knots, 3);
-      f.describe(
-        `A cubic Bézier curve with control points ${points.map((p) => `(${p[0].toFixed(1)}, ${p[1].toFixed(1)})`).join(", ")}, which can be dragged.`,
-      );
-    }
-    draw();
-    return {
-      show: () => draw(),
-      ...pointsLink(
-        () => points,
-        (p) => (points = p),
-        POINTS,
-      ),
+      paint(p);
+      const at = p.map((q) => `(${q[0].toFixed(1)}, ${q[1].toFixed(1)})`).join(", ");
+      fig.frame.describe(`A cubic Bézier curve with control points ${at}, which can be dragged.`);
     };
   },
-};
+});

@@ -1,121 +1,102 @@
-import { planeFigure } from "../figures/planeFigure.js";
-import type { XY } from "../figures/controlPolygon.js";
-import { rangeInput } from "../figures/rangeInput.js";
+import { number, points } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
-import type { SlideSpec } from "../deck/types.js";
+import { PLANE_BOX, planeFigure } from "../figures/planeFigure.js";
+import { rangeInput } from "../figures/rangeInput.js";
+import { xy, xys, type XY } from "../figures/xy.js";
 import { deCasteljau } from "../kernel/index.js";
-import { bezierKnots } from "./12-greville-abscissa.js";
-import { columns, links, numberLink, para, pointsLink, reveal } from "./layout.js";
+import { RECAP_POINTS, bezierSpline } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-const POINTS: XY[] = [
-  [0.5, 0.5],
-  [1.5, 3.5],
-  [5.5, 3.6],
-  [7.5, 0.7],
-];
+/** The steps, one per level of interpolation. */
+const LEVELS = ["The first level", "The second level", "The third level: f(t)"] as const;
 
-export const deCasteljauSlide: SlideSpec = {
+export const deCasteljauSlide = defineSlide({
   title: "The de Casteljau procedure",
   pages: "14",
-  steps: ["The first level", "The second level", "The third level: f(t)"],
-  build(root, ctx) {
+  steps: LEVELS,
+  state: {
+    t: number({ what: "the parameter t", initial: 0.4, min: 0, max: 1 }),
+    p: points({ what: "the control points", initial: RECAP_POINTS, box: PLANE_BOX }),
+  },
+  build({ root, set, state, replay }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(
       text,
-      "To evaluate the Bézier curve at $t$: interpolate between each two neighbours of the polygon in the ratio $t : 1-t$, then between the new points, and so on, until one point is left. That point is $f(t)$.",
+      "To evaluate the Bézier curve at $t$: interpolate between each two neighbours of the polygon in the ratio " +
+        "$t : 1-t$, then between the new points, and so on, until one point is left. That point is $f(t)$.",
     );
     const status = para(text, "");
     status.classList.add("eval-status");
     para(
       text,
-      `With $n + 1$ control points this takes $n(n+1)/2$ interpolations: here ${deCasteljau(POINTS, 0).interpolations}. Drag $t$, the points, or step through the levels.`,
+      "With $n + 1$ control points this takes $n(n+1)/2$ interpolations: " +
+        `here ${deCasteljau(RECAP_POINTS, 0).interpolations}. Drag $t$, the points, or step through the levels.`,
     ).classList.add("caption");
-    let t = 0.4;
     const slider = rangeInput(text, {
       label: "t",
       min: 0,
       max: 1,
       step: 0.01,
-      value: t,
-      onInput(v) {
-        t = v;
-        draw();
-        ctx.replay();
+      value: 0.4,
+      onInput(t) {
+        const problem = set({ t });
+        if (problem === null) replay();
+        return problem;
       },
-      onChange: () => ctx.stateChanged(),
     });
-    let step = 0;
-    let points = POINTS.map((p) => [...p] as XY);
-    const {
-      frame: f,
-      curve,
-      polygon,
-    } = planeFigure(figure, {
+    const fig = planeFigure(figure, {
       height: 440,
       layers: ["levels"],
       samplesPerSpan: 80,
       name: (i) => `p${i}`,
       onMove(i, to) {
-        points = points.map((p, j) => (j === i ? to : p));
-        draw();
+        const p = state().p.map((q, j): XY => (j === i ? to : q));
+        message.textContent = set({ p }) ?? "";
       },
-      onEnd: () => ctx.stateChanged(),
     });
+    const f = fig.frame;
+    const message = para(figure, "");
+    message.classList.add("knot-message");
+    message.setAttribute("role", "status");
 
-    function draw(): void {
+    return ({ t, p }, step) => {
       slider.set(t);
-      curve.draw({ degree: 3, knots: bezierKnots(3), points });
-      polygon.draw(points);
-      const dc = deCasteljau(points, t);
-      const levels = dc.levels.slice(1, step + 1).map((l, k) => ({ l, k }));
+      fig.draw(bezierSpline(p));
+      const dc = deCasteljau(p, t);
+      // levels[0] is the polygon; each step shows one more level of interpolated points.
+      const shown = LEVELS.filter((name) => step.from(name)).length;
+      const levels = dc.levels.slice(1, shown + 1).map((l) => xys(l));
+      const last = levels.length - 1;
       const lv = f
         .layer("levels")
-        .selectAll<SVGGElement, (typeof levels)[number]>("g.level")
+        .selectAll<SVGGElement, XY[]>("g.level")
         .data(levels)
         .join((e) => {
           const g = e.append("g").attr("class", "level");
           g.append("polyline");
           return g;
         });
-      lv.classed("final", (d) => d.l.length === 1);
-      lv.select("polyline").attr("points", (d) => d.l.map((p) => `${r2(f.x(p[0]!))},${r2(f.y(p[1]!))}`).join(" "));
-      lv.selectAll<SVGCircleElement, number[]>("circle")
-        .data((d) => d.l)
+      lv.classed("final", (l) => l.length === 1);
+      lv.select("polyline").attr("points", (l) => l.map((q) => `${r2(f.x(q[0]))},${r2(f.y(q[1]))}`).join(" "));
+      // The level of one point is the last: that point, f(t), is drawn larger.
+      lv.selectAll<SVGCircleElement, { q: XY; end: boolean }>("circle")
+        .data((l) => l.map((q) => ({ q, end: l.length === 1 })))
         .join("circle")
-        .attr("r", (p) => (dc.levels[dc.levels.length - 1]![0] === p ? 8 : 5))
-        .attr("cx", (p) => r2(f.x(p[0]!)))
-        .attr("cy", (p) => r2(f.y(p[1]!)));
-      const made = dc.levels.slice(1, step + 1).reduce((s, l) => s + l.length, 0);
-      status.textContent =
-        step === 0
-          ? `t = ${formatFraction(t)}: ${points.length} control points, ${dc.levels.length - 1} levels to go.`
-          : step < dc.levels.length - 1
-            ? `Level ${step}: ${dc.levels[step]!.length} points, ${made} interpolations so far.`
-            : `Level ${step}: one point, f(${formatFraction(t)}) = (${fixed(dc.value[0]!)}, ${fixed(dc.value[1]!)}), after ${dc.interpolations} interpolations.`;
+        .attr("r", (d) => (d.end ? 8 : 5))
+        .attr("cx", (d) => r2(f.x(d.q[0])))
+        .attr("cy", (d) => r2(f.y(d.q[1])));
+      const made = levels.reduce((s, l) => s + l.length, 0);
+      const value = xy(dc.value);
+      status.textContent = step.before("The first level")
+        ? `t = ${formatFraction(t)}: ${p.length} control points, ${dc.levels.length - 1} levels to go.`
+        : step.before("The third level: f(t)")
+          ? `Level ${shown}: ${levels[last]!.length} points, ${made} interpolations so far.`
+          : `Level ${shown}: one point, f(${formatFraction(t)}) = (${fixed(value[0])}, ${fixed(value[1])}), ` +
+            `after ${dc.interpolations} interpolations.`;
       f.describe(`de Casteljau's construction on a cubic at t = ${formatFraction(t)}: ${status.textContent}`);
-    }
-
-    return {
-      show(k) {
-        step = k;
-        reveal(root, k);
-        draw();
-      },
-      ...links(
-        numberLink(
-          "t",
-          () => t,
-          (v) => (t = v),
-          { initial: 0.4, min: 0, max: 1, what: "t" },
-        ),
-        pointsLink(
-          () => points,
-          (p) => (points = p),
-          POINTS,
-        ),
-      ),
     };
   },
-};
+});

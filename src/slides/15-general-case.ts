@@ -1,52 +1,48 @@
+import { knotVector } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
 import { formatFraction, fractionTex } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
 import { sub } from "../figures/knotAxis.js";
-import { knotEditor, type KnotVectorValue } from "../figures/knotEditor.js";
+import { knotField } from "../figures/knotField.js";
 import { tex } from "../figures/math.js";
 import { tween } from "../figures/motion.js";
-import type { SlideSpec } from "../deck/types.js";
 import { breakpoints, greville, knotRuns } from "../kernel/index.js";
-import { EXAMPLES } from "./08-knot-vector.js";
-import { columns, knotVectorLink, para, reveal } from "./layout.js";
+import { D_AS_PRINTED, EXAMPLES, O, S } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-const DEFAULT: KnotVectorValue = { knots: [0, 0, 0, 2, 4, 4, 4], degree: 3 };
-
-export const generalCase: SlideSpec = {
+export const generalCase = defineSlide({
   title: "The General Case",
   pages: "15",
   steps: ["The first window", "The window slides", "What the averages say"],
-  build(root, ctx) {
+  state: {
+    knots: knotVector({ initial: { knots: O.knots, degree: O.degree } }),
+  },
+  build({ root, set }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(
       text,
-      "We pick the knot vector $O = [0,0,0,2,4,4,4]$. We define $Gr(O)$ to be the averages of $D$ consecutive knots in the knot vector:",
+      "We pick the knot vector $O = [0,0,0,2,4,4,4]$. We define $Gr(O)$ to be the averages of $D$ consecutive " +
+        "knots in the knot vector:",
     );
-    para(text, "$\\xi_i = \\dfrac{\\beta_i + \\beta_{i+1} + \\ldots + \\beta_{i+D-1}}{D}$", 0, "div").classList.add(
+    para(text, "$\\xi_i = \\dfrac{\\beta_i + \\beta_{i+1} + \\ldots + \\beta_{i+D-1}}{D}$", "", "div").classList.add(
       "display-math",
     );
-    const result = para(text, "", 2);
+    const result = para(text, "", "The window slides");
     const claims = document.createElement("ul");
-    claims.dataset.from = "3";
+    claims.dataset.from = "What the averages say";
     text.append(claims);
     para(
       text,
       "Corrected: the lecture names this knot vector A and writes Gr(A); it is O, the knot vector of the examples.",
-      3,
+      "What the averages say",
     ).classList.add("correction");
 
-    let value: KnotVectorValue = DEFAULT;
-    let step = 0;
-    const editor = knotEditor({
-      initial: DEFAULT,
-      examples: EXAMPLES.filter((e) => e.name !== "D (as printed)"),
-      onChange(v) {
-        value = v;
-        draw(0);
-        ctx.stateChanged();
-      },
+    const field = knotField({
+      examples: EXAMPLES.filter((e) => e !== D_AS_PRINTED),
+      input: (knots) => set({ knots }),
     });
-    figure.append(editor.element);
+    figure.append(field.element);
     const f = frame(figure, {
       width: 620,
       height: 330,
@@ -56,9 +52,11 @@ export const generalCase: SlideSpec = {
       layers: ["boxes", "windows", "line"],
       margin: { top: 10, right: 30, bottom: 10, left: 30 },
     });
+    const bezier = greville(S.knots, S.degree);
 
-    function draw(ms: number): void {
-      const { knots, degree } = value;
+    return (state, step, how) => {
+      field.show(state.knots, how.cause === "load");
+      const { knots, degree } = state.knots;
       const m = knots.length;
       const xi = greville(knots, degree);
       const a = knots[0]!;
@@ -109,7 +107,7 @@ export const generalCase: SlideSpec = {
         .attr("y", yLine + 40)
         .text((v) => formatFraction(v));
       // One window per Greville abscissa: a bracket over D knots, and a drop to xi on the line.
-      const count = step === 0 ? 0 : step === 1 ? 1 : xi.length;
+      const count = step.from("The window slides") ? xi.length : step.from("The first window") ? 1 : 0;
       const windows = xi.slice(0, count).map((x, i) => ({ x, i, x0: left + i * boxW, x1: left + (i + degree) * boxW }));
       const w = f
         .layer("windows")
@@ -139,36 +137,29 @@ export const generalCase: SlideSpec = {
         .attr("y", (d) => yLine - 14 - (d.i % 2) * 16)
         .text((d) => `ξ${sub(d.i + 1)}=${formatFraction(d.x)}`);
       // Sliding: the windows after the first appear one after another (at once when jumping).
-      if (ms > 0) w.filter((d) => d.i > 0).attr("opacity", 0);
-      tween(w, ms, { opacity: () => 1 }, (_d, i) => i * 350);
+      if (how.ms > 0) w.filter((d) => d.i > 0).attr("opacity", 0);
+      tween(w, how.ms, { opacity: () => 1 }, (_d, i) => i * 350);
       result.innerHTML = `Thus ${tex(`Gr = \\{${xi.map(fractionTex).join(", ")}\\}`)}.`;
       const multD = breakpoints(knots, degree)
         .filter((bp) => bp.multiplicity === degree)
         .map((bp) => bp.value);
-      const s = [0, 0, 0, 1, 1, 1];
+      const ends = `The first and last knots, ${formatFraction(a)} and ${formatFraction(b)}, are in Gr`;
+      const interior =
+        multD.length > 0
+          ? `; so is every knot of multiplicity D, here ${multD.map(formatFraction).join(", ")}`
+          : "; in fact any knot of multiplicity D is";
       claims.innerHTML = [
         `${tex(`|Gr| = ${xi.length} = m - D + 1 = ${m} - ${degree} + 1`)}.`,
-        `The first and last knots, ${formatFraction(a)} and ${formatFraction(b)}, are in Gr${multD.length > 0 ? `; so is every knot of multiplicity D, here ${multD.map(formatFraction).join(", ")}` : "; in fact any knot of multiplicity D is"}.`,
-        `${tex(
-          `Gr([0,0,0,1,1,1]) = \\{${greville(s, 3)
-            .map((v) => fractionTex(v))
-            .join(", ")}\\}`,
-        )}.`,
+        `${ends}${interior}.`,
+        `${tex(`Gr([${S.knots.join(",")}]) = \\{${bezier.map(fractionTex).join(", ")}\\}`)}.`,
       ]
         .map((c) => `<li>${c}</li>`)
         .join("");
+      const dropped = xi.slice(0, count).map(formatFraction).join(", ");
       f.describe(
-        `The knot vector [${knots.join(", ")}] of degree ${degree}; ${count} of its ${xi.length} windows of ${degree} knots dropped onto the line: ${xi.slice(0, count).map(formatFraction).join(", ")}.`,
+        `The knot vector [${knots.map(formatFraction).join(", ")}] of degree ${degree}; ${count} of its ` +
+          `${xi.length} windows of ${degree} knots dropped onto the line: ${dropped}.`,
       );
-    }
-
-    return {
-      show(k, animate) {
-        step = k;
-        reveal(root, k);
-        draw(animate ? ctx.duration() : 0);
-      },
-      ...knotVectorLink(editor, DEFAULT),
     };
   },
-};
+});

@@ -1,90 +1,98 @@
-import { planeFigure } from "../figures/planeFigure.js";
-import type { XY } from "../figures/controlPolygon.js";
+import { points } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
+import { formatFraction } from "../figures/fraction.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { tex } from "../figures/math.js";
-import type { SlideSpec } from "../deck/types.js";
-import { insertKnot, type Spline } from "../kernel/index.js";
-import { O as LECTURE_O, etaTex, qTex } from "../lecture/index.js";
+import { PLANE_BOX, planeFigure } from "../figures/planeFigure.js";
+import { xys, type XY } from "../figures/xy.js";
+import { insertKnot, type InsertionWeight, type Spline } from "../kernel/index.js";
+import { O, etaTex, qTex } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-const O = LECTURE_O.knots;
-import { columns, para, pointsLink, reveal } from "./layout.js";
-
-const POINTS: XY[] = [
+/** The control points of P in the plane, one per element of Gr(O). */
+const POINTS: readonly XY[] = [
   [0.5, 0.6],
   [1.6, 3.3],
   [4.0, 3.6],
   [6.3, 1.0],
   [7.5, 2.9],
 ];
+/** The lecture inserts 2 into O. */
+const T = 2;
 
-export const pictorially: SlideSpec = {
+const STEPS = [
+  "The new abscissae",
+  "q₃ on the edge p₂p₃",
+  "q₄ on the edge p₃p₄",
+  "The new polygon, the same curve",
+] as const;
+/** The step at which each new point that is a true combination appears, in order: q₃, then q₄. */
+const MIXED_STEPS = ["q₃ on the edge p₂p₃", "q₄ on the edge p₃p₄"] as const;
+
+const spline = (p: readonly XY[]): Spline => ({ degree: O.degree, knots: O.knots, points: p });
+const mixed = (w: InsertionWeight) => w.left !== w.right;
+
+export const pictorially = defineSlide({
   title: "Pictorially",
   pages: "18",
-  steps: ["The new abscissae", "q₃ on the edge p₂p₃", "q₄ on the edge p₃p₄", "The new polygon, the same curve"],
-  build(root, ctx) {
+  steps: STEPS,
+  state: { p: points({ what: "the control polygon", initial: POINTS, box: PLANE_BOX }) },
+  build({ root, set, state }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(text, "Inserting 2 into $O = [0,0,0,2,4,4,4]$, with the control points in the plane. We see that");
+    // The weights depend on the knots only: the formulas are the same whatever the points.
+    const lecture = insertKnot(spline(POINTS), T);
     const formulas = document.createElement("div");
     formulas.className = "formulas big";
     text.append(formulas);
-    para(text, "The other points of $Q$ are those of $P$; the curve is the same. Drag the points of $P$.", 4);
+    for (const e of etaTex(lecture))
+      para(formulas, "", "The new abscissae").innerHTML = tex(e.replace(/^\\eta_\d+ = /, ""));
+    const [q3, q4] = qTex(lecture);
+    para(formulas, "", "q₃ on the edge p₂p₃").innerHTML = `thus ${tex(q3!)}`;
+    para(formulas, "", "q₄ on the edge p₃p₄").innerHTML = tex(q4!);
+    para(
+      text,
+      "The other points of $Q$ are those of $P$; the curve is the same. Drag the points of $P$.",
+      "The new polygon, the same curve",
+    );
 
-    let points = POINTS.map((p) => [...p] as XY);
-    let step = 0;
-    const spline = (): Spline => ({ degree: 3, knots: O, points });
-    const {
-      frame: f,
-      curve,
-      polygon,
-    } = planeFigure(figure, {
+    const fig = planeFigure(figure, {
       width: 640,
       layers: ["insertion"],
       onMove(i, to) {
-        points = points.map((p, j) => (j === i ? to : p));
-        draw(0);
+        message.textContent = set({ p: state().p.map((q, j) => (j === i ? to : q)) }) ?? "";
       },
-      onEnd: () => ctx.stateChanged(),
     });
-    const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
-
-    function draw(ms: number): void {
-      const ins = insertKnot(spline(), 2);
-      curve.draw(spline());
-      polygon.draw(points);
-      // Only the points revealed so far: q3 at step 2, q4 at step 3, all at step 4.
-      const shownUpTo = step >= 4 ? Infinity : step >= 3 ? 3 : step >= 2 ? 2 : -1;
-      const after = ins.spline.points.map((q) => [q[0]!, q[1]!] as XY);
-      const weights = ins.weights.filter((w) => (w.left === w.right ? step >= 4 : w.index <= shownUpTo));
-      insertion.draw(step >= 2 ? { before: points, after: weights.map((w) => after[w.index]!), weights } : null, ms);
-      f.layer("insertion")
-        .select(".new-polygon")
-        .attr("visibility", step >= 4 ? "visible" : "hidden");
-      const etas = etaTex(ins);
-      const qs = qTex(ins);
-      formulas.innerHTML = [
-        ...etas.map(
-          (e) => `<p data-from="1" class="${step >= 1 ? "" : "later"}">${tex(e.replace(/\\eta_\d+ = /, ""))}</p>`,
-        ),
-        `<p class="${step >= 2 ? "" : "later"}">thus ${tex(qs[0]!)}</p>`,
-        `<p class="${step >= 3 ? "" : "later"}">${tex(qs[1]!)}</p>`,
-      ].join("");
-      f.describe(
-        `O with its 5 control points in the plane; inserting 2 gives ${qs.map((q) => q.replace(/\\,|\\tfrac\{(\d+)\}\{(\d+)\}/g, (_m, a, b) => (a === undefined ? "" : `${a}/${b}`))).join(" and ")}.`,
+    const insertion = insertionLayer(fig.frame.layer("insertion"), { x: fig.frame.x, y: fig.frame.y });
+    const message = para(figure, "");
+    message.className = "state-message";
+    message.setAttribute("role", "status");
+    const combinations = lecture.weights
+      .filter(mixed)
+      .map(
+        (w) =>
+          `q_${w.index + 1} = ${formatFraction(1 - w.weight)} p_${w.left + 1} + ` +
+          `${formatFraction(w.weight)} p_${w.right + 1}`,
       );
-    }
+    fig.frame.describe(
+      `O with its ${POINTS.length} control points in the plane; inserting ${T} gives ${combinations.join(" and ")}.`,
+    );
 
-    return {
-      show(k, animate) {
-        step = k;
-        reveal(root, k);
-        draw(animate ? ctx.duration() : 0);
-      },
-      ...pointsLink(
-        () => points,
-        (p) => (points = p),
-        POINTS,
-      ),
+    return ({ p }, step, how) => {
+      const ins = insertKnot(spline(p), T);
+      fig.draw(spline(p));
+      // Each new point as its step reveals it: q₃, then q₄, then those that are old points.
+      const mixedSteps = new Map(ins.weights.filter(mixed).map((w, k) => [w, MIXED_STEPS[k]!]));
+      const shown = ins.weights.filter((w) => step.from(mixedSteps.get(w) ?? "The new polygon, the same curve"));
+      const after = xys(ins.spline.points);
+      insertion.draw(
+        step.from("q₃ on the edge p₂p₃")
+          ? { before: p, after: shown.map((w) => after[w.index]!), weights: shown }
+          : null,
+        how.ms,
+        { newPolygon: step.from("The new polygon, the same curve") },
+      );
     };
   },
-};
+});

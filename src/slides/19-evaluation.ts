@@ -1,90 +1,95 @@
-import type { XY } from "../figures/controlPolygon.js";
+import { number } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
+import { snapValue } from "../figures/constrain.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { sub } from "../figures/knotAxis.js";
 import { parameterMarker } from "../figures/parameterMarker.js";
-import type { SlideSpec } from "../deck/types.js";
-import { evaluate, evaluateByInsertion, greville, multiplicity, type Spline } from "../kernel/index.js";
-import { columns, numberLink, para, reveal } from "./layout.js";
+import { overGreville } from "../figures/xy.js";
+import { checkParameter, evaluate, evaluateByInsertion, greville, multiplicity, type Spline } from "../kernel/index.js";
+import { B, B_VALUES } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-export const EVAL_KNOTS = [0, 0, 0, 1, 2, 2, 4, 4, 4];
-const VALUES = [0.4, 2.2, 0.6, 2.9, 1.0, 2.6, 1.4];
-const T = 3;
+/** The algorithm's knot vector A: the lecture's B, a cubic with defect 1 at 1 and 2 at 2. */
+const spline: Spline = { degree: B.degree, knots: B.knots, points: B_VALUES.map((v) => [v]) };
+const [low, high] = [B.knots[0]!, B.knots[B.knots.length - 1]!];
+/** One step per insertion of t: at most D of them. */
+const INSERTIONS = ["Insert t: the first time", "Insert t: the second time", "Insert t: the third time"] as const;
 const ORDINAL = ["first", "second", "third"];
 const times = (n: number): string => (n === 1 ? "once" : n === 2 ? "twice" : `${n} times`);
 
-/** A polygon as drawn over its Greville abscissae. */
-export const overGreville = (s: Spline): XY[] => {
-  const xi = greville(s.knots, s.degree);
-  return s.points.map((p, i) => [xi[i]!, p[0]!]);
-};
-
-export const evaluation: SlideSpec = {
+export const evaluation = defineSlide({
   title: "Evaluation",
   pages: "19",
-  steps: [
-    "Compute Gr(A)",
-    "Insert t: the first time",
-    "Insert t: the second time",
-    "Insert t: the third time",
-    "Read f(t) off the polygon",
-  ],
-  build(root, ctx) {
+  steps: ["Compute Gr(A)", ...INSERTIONS, "Read f(t) off the polygon"],
+  state: {
+    t: number({
+      what: "the parameter t",
+      initial: 3,
+      min: low,
+      max: high,
+      refine: (t) => checkParameter(spline, t)[0]?.message ?? null,
+    }),
+  },
+  build({ root, set, replay }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(text, "Inputs: the knot vector $A$, the control polygon on $Gr(A)$, the parameter $t$. Output: $f(t)$.");
     const algo = document.createElement("ol");
     algo.className = "algorithm";
     text.append(algo);
-    para(algo, "Compute $Gr(A)$ and store it.", 0, "li");
-    const li2 = para(
+    para(algo, "Compute $Gr(A)$ and store it.", undefined, "li");
+    const inserting = para(
       algo,
-      "Insert $t$ into $A$ $D$ times, or till the multiplicity of $t$ becomes $D$: each time add $t$, re-compute the Greville abscissae and interpolate to get the new control polygon.",
-      0,
+      "Insert $t$ into $A$ $D$ times, or till the multiplicity of $t$ becomes $D$: each time add $t$, " +
+        "re-compute the Greville abscissae and interpolate to get the new control polygon.",
+      undefined,
       "li",
     );
-    para(algo, "Now $t$ is a Greville abscissa. Read off the value at $t$ as $f(t)$.", 0, "li");
+    para(algo, "Now $t$ is a Greville abscissa. Read off the value at $t$ as $f(t)$.", undefined, "li");
     const status = para(text, "");
     status.classList.add("eval-status");
     const why = para(text, "");
     why.classList.add("caption");
     para(text, "This is de Boor's algorithm. Drag t, or play the steps.").classList.add("caption");
 
-    let t = T;
-    let step = 0;
-    const spline: Spline = { degree: 3, knots: EVAL_KNOTS, points: VALUES.map((v) => [v]) };
     const fig = functionFigure(figure, {
       width: 640,
       height: 440,
       yDomain: [-0.5, 3.5],
       readonly: true,
-      onChange: () => {},
       layers: ["history", "insertion", "greville", "marker", "answer"],
     });
     const f = fig.frame;
     const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
+    const message = para(figure, "");
+    message.className = "state-message";
+    message.setAttribute("role", "status");
     const marker = parameterMarker(f.layer("marker"), {
       x: f.x,
       baseline: f.height - 26,
       top: 14,
-      snap: (v) => Math.round(v * 20) / 20,
-      onMove(v) {
-        t = v;
-        draw(0);
-        ctx.replay();
+      snap: (v) => snapValue(v, 0.05),
+      onMove(t) {
+        const problem = set({ t });
+        message.textContent = problem ?? "";
+        if (problem === null) replay();
       },
-      onEnd: () => ctx.stateChanged(),
     });
 
-    function draw(ms: number): void {
+    return ({ t }, step, how) => {
       const run = evaluateByInsertion(spline, t);
       const needed = run.steps.length;
-      const done = Math.max(0, Math.min(step - 1, needed));
+      // The insertions the steps have reached, and the one the current step makes (if t needs it).
+      const reached = INSERTIONS.filter((name) => step.from(name)).length;
+      const now = INSERTIONS.findIndex((name) => step.is(name));
+      const done = Math.min(reached, needed);
       const polygons = [spline, ...run.steps.map((s) => s.spline)];
-      const currentSpline = polygons[done]!;
-      fig.draw(currentSpline);
+      const current = polygons[done]!;
+      const making = now >= 0 && now < needed ? run.steps[now]! : null;
+      fig.draw(current, { visible: { polygon: making === null } });
       marker.draw(t);
       // Every intermediate polygon so far, the older ones fainter.
       const history = polygons.slice(0, done).map((s, i) => ({ i, points: overGreville(s) }));
@@ -95,27 +100,21 @@ export const evaluation: SlideSpec = {
         .attr("class", "history-polygon")
         .attr("opacity", (h) => 0.25 + (0.5 * (h.i + 1)) / Math.max(1, done))
         .attr("points", (h) => h.points.map((p) => `${r2(f.x(p[0]))},${r2(f.y(p[1]))}`).join(" "));
-      const inserting = step >= 2 && step <= 4 && step - 1 <= needed ? run.steps[step - 2]! : null;
       insertion.draw(
-        inserting === null
+        making === null
           ? null
-          : {
-              before: overGreville(polygons[step - 2]!),
-              after: overGreville(inserting.spline),
-              weights: inserting.weights,
-            },
-        ms,
+          : { before: overGreville(polygons[now]!), after: overGreville(making.spline), weights: making.weights },
+        how.ms,
       );
-      fig.frame.svg.classed("hide-polygon", step >= 2 && step <= 4 && inserting !== null);
       // The Greville abscissae of the polygon on screen.
-      const xi = step >= 1 ? greville(currentSpline.knots, spline.degree) : [];
+      const xi = step.from("Compute Gr(A)") ? greville(current.knots, current.degree) : [];
       f.layer("greville")
         .selectAll<SVGPathElement, number>("path")
         .data(xi)
         .join("path")
         .attr("class", "greville-mark")
         .attr("d", (x) => `M${r2(f.x(x))},${f.height - 26} l-5,9 l10,0 z`);
-      const answer = step >= 5 ? [{ x: t, y: run.value[0]! }] : [];
+      const answer = step.from("Read f(t) off the polygon") ? [{ x: t, y: run.value[0]! }] : [];
       f.layer("answer")
         .selectAll<SVGCircleElement, { x: number; y: number }>("circle")
         .data(answer)
@@ -124,36 +123,31 @@ export const evaluation: SlideSpec = {
         .attr("r", 8)
         .attr("cx", (d) => r2(f.x(d.x)))
         .attr("cy", (d) => r2(f.y(d.y)));
-      const m = multiplicity(EVAL_KNOTS, t);
-      why.textContent = `t = ${formatFraction(t)} occurs ${m === 0 ? "nowhere" : times(m)} in A = [${EVAL_KNOTS.join(",")}], so it takes D − ${m} = ${needed} insertion${needed === 1 ? "" : "s"}${m === spline.degree ? ": t is already a Greville abscissa" : ""}.`;
-      li2.classList.toggle("active", step >= 2 && step <= 4);
-      if (step === 0) status.textContent = `A cubic on A; t = ${formatFraction(t)}.`;
-      else if (step === 1)
-        status.textContent = `Gr(A) = {${greville(EVAL_KNOTS, spline.degree).map(formatFraction).join(", ")}}: ${polygons[0]!.points.length} control points.`;
-      else if (step <= 4) {
-        const k = step - 1;
+      const m = run.multiplicityBefore;
+      why.textContent =
+        `t = ${formatFraction(t)} occurs ${m === 0 ? "nowhere" : times(m)} in A = [${B.knots.join(",")}], ` +
+        `so it takes D − ${m} = ${needed} insertion${needed === 1 ? "" : "s"}` +
+        `${m === spline.degree ? ": t is already a Greville abscissa" : ""}.`;
+      inserting.classList.toggle("active", now >= 0);
+      if (step.before("Compute Gr(A)")) status.textContent = `A cubic on A; t = ${formatFraction(t)}.`;
+      else if (step.is("Compute Gr(A)")) {
         status.textContent =
-          k <= needed
-            ? `Insert t the ${ORDINAL[k - 1]} time: A has ${polygons[k]!.knots.length} knots, t occurs ${times(multiplicity(polygons[k]!.knots, t))}, ${polygons[k]!.points.length} control points.`
-            : `No ${ORDINAL[k - 1]} insertion: t already occurs ${times(multiplicity(polygons[needed]!.knots, t))}, which is D.`;
+          `Gr(A) = {${greville(spline.knots, spline.degree).map(formatFraction).join(", ")}}: ` +
+          `${spline.points.length} control points.`;
+      } else if (now >= 0) {
+        const after = polygons[Math.min(now + 1, needed)]!;
+        status.textContent =
+          now < needed
+            ? `Insert t the ${ORDINAL[now]} time: A has ${after.knots.length} knots, ` +
+              `t occurs ${times(multiplicity(after.knots, t))}, ${after.points.length} control points.`
+            : `No ${ORDINAL[now]} insertion: t already occurs ${times(multiplicity(after.knots, t))}, which is D.`;
       } else {
-        status.textContent = `t = ${formatFraction(t)} is now the Greville abscissa ξ${sub(run.index + 1)}, so f(t) = q${sub(run.index + 1)} = ${fixed(run.value[0]!)} (evaluate gives ${fixed(evaluate(spline, t)[0]!)}).`;
+        status.textContent =
+          `t = ${formatFraction(t)} is now the Greville abscissa ξ${sub(run.index + 1)}, ` +
+          `so f(t) = q${sub(run.index + 1)} = ${fixed(run.value[0]!)} ` +
+          `(evaluate gives ${fixed(evaluate(spline, t)[0]!)}).`;
       }
       f.describe(`${status.textContent} ${why.textContent}`);
-    }
-
-    return {
-      show(k, animate) {
-        step = k;
-        reveal(root, k);
-        draw(animate ? ctx.duration() : 0);
-      },
-      ...numberLink(
-        "t",
-        () => t,
-        (v) => (t = v),
-        { initial: T, min: 0, max: 4, what: "t" },
-      ),
     };
   },
-};
+});

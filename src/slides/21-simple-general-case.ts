@@ -1,17 +1,17 @@
+import { defineSlide } from "../deck/slide.js";
 import { axes } from "../figures/axes.js";
 import { fixed, fractionTex } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
 import { tex } from "../figures/math.js";
 import { pieceColour } from "../figures/palette.js";
-import type { SlideSpec } from "../deck/types.js";
 import { basis, evaluateByInsertion, type Insertion, type Spline } from "../kernel/index.js";
-import { columns, para, reveal } from "./layout.js";
+import { SMALL, agreement } from "../lecture/index.js";
+import { columns, para } from "./layout.js";
 
-const KNOTS = [0, 0, 1, 2, 2];
-/** The unit polygons: evaluating them gives every control point's coefficient at once. */
+/** The unit polygons on [0,0,1,2,2]: evaluating them gives every control point's coefficient at once. */
 const UNIT: Spline = {
-  degree: 2,
-  knots: KNOTS,
+  degree: SMALL.degree,
+  knots: SMALL.knots,
   points: [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => (i === j ? 1 : 0))),
 };
 
@@ -40,7 +40,10 @@ function weightForms(): { left: number; right: number; index: number; w: string 
   );
 }
 
-export const simpleGeneralCase: SlideSpec = {
+/** The coefficient of p₂ as the lecture prints it: it lacks a factor 2 on its second term. */
+const printedP2 = (t: number) => ((2 - t) * t) / 2 + ((2 - t) * (t - 1)) / 2;
+
+export const simpleGeneralCase = defineSlide({
   title: "A Simple general Case",
   pages: "21",
   steps: [
@@ -49,40 +52,42 @@ export const simpleGeneralCase: SlideSpec = {
     "f(t) in p₁, p₂, p₃",
     "The coefficients are the basis functions",
   ],
-  build(root) {
+  build({ root }) {
     const { text, figure } = columns(root, "even");
     root.classList.add("dense");
     para(
       text,
-      "On $[0,0,1,2,2]$, take $t \\in [1, 2]$; the three control points that play a role there are called $p_1, p_2, p_3$ (the 2nd to 4th of four). Insert $t$ twice and follow the weights:",
+      "On $[0,0,1,2,2]$, take $t \\in [1, 2]$; the three control points that play a role there are called " +
+        "$p_1, p_2, p_3$ (the 2nd to 4th of four). Insert $t$ twice and follow the weights:",
     );
-    const steps = weightForms();
-    const [first, second] = [steps[0]!, steps[1]!];
+    const [first, second] = weightForms();
     const name = (i: number) => `p_${i}`;
-    const d1 = para(text, "", 1, "div");
-    d1.innerHTML = first
+    const d1 = para(text, "", "The first insertion of t", "div");
+    d1.innerHTML = first!
       .map((w) => tex(`q_${w.index} = \\left(1 - (${w.w})\\right) ${name(w.left)} + (${w.w})\\, ${name(w.right)}`))
       .join("<br>");
     d1.classList.add("formulas");
-    const d2 = para(text, "", 2, "div");
-    d2.innerHTML = second
+    const d2 = para(text, "", "The second insertion of t", "div");
+    d2.innerHTML = second!
       .map((w) => tex(`f(t) = \\left(1 - (${w.w})\\right) q_${w.left} + (${w.w})\\, q_${w.right}`))
       .join("<br>");
     d2.classList.add("formulas");
-    const d3 = para(text, "", 3, "div");
+    const d3 = para(text, "", "f(t) in p₁, p₂, p₃", "div");
     d3.classList.add("formulas");
     d3.innerHTML = tex(
       "f(t) = p_1 \\frac{(2-t)^2}{2} + p_2 \\left[\\frac{(2-t)t}{2} + (2-t)(t-1)\\right] + p_3 (t-1)^2",
     );
     para(
       text,
-      "Corrected: the lecture prints the coefficient of $p_2$ as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$. With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the kernel's insertions and basis functions agree on $(2-t)(t-1)$. The figure draws the printed coefficient dashed: it misses them.",
-      3,
+      "Corrected: the lecture prints the coefficient of $p_2$ as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$. " +
+        "With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the insertions " +
+        "and the basis functions agree on $(2-t)(t-1)$. The figure draws the printed coefficient dashed: it " +
+        "misses them.",
+      "f(t) in p₁, p₂, p₃",
     ).classList.add("correction");
-    const check = para(text, "", 4);
+    const check = para(text, "", "The coefficients are the basis functions");
     check.classList.add("caption");
 
-    let step = 0;
     const f = frame(figure, {
       width: 620,
       height: 400,
@@ -92,80 +97,70 @@ export const simpleGeneralCase: SlideSpec = {
       layers: ["axes", "basis", "coef", "printed"],
       margin: { top: 16, right: 20, bottom: 30, left: 40 },
     });
-    const ax = axes(f.layer("axes"), {
+    axes(f.layer("axes"), {
       x: f.x,
       y: f.y,
       yTicks: [0, 0.5, 1],
       xTicks: [1, 1.25, 1.5, 1.75, 2],
       yLabel: "coefficient",
-    });
+    }).draw();
     para(
       figure,
-      "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the kernel's basis functions f₁, f₂, f₃ (numbered from 0, as on Basis Functions). Dashed: the printed coefficient of p₂.",
+      "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the basis functions " +
+        "f₁, f₂, f₃ (numbered from 0, as on Basis Functions). Dashed: the printed coefficient of p₂.",
     ).classList.add("caption");
 
-    function draw(): void {
-      ax.draw();
-      const ts = Array.from({ length: 41 }, (_, i) => 1 + i / 40);
-      const fromInsertion = ts.map((t) => evaluateByInsertion(UNIT, t).value);
-      const fromBasis = ts.map((t) => basis(KNOTS, 2, t));
-      const lines = [1, 2, 3].map((i) => ({
-        i,
-        d: ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(f.x(t))},${r2(f.y(fromBasis[k]![i]!))}`).join(""),
-      }));
-      f.layer("basis")
-        .selectAll<SVGPathElement, (typeof lines)[number]>("path")
-        .data(step >= 4 ? lines : [])
-        .join("path")
-        .attr("class", "basis")
-        .attr("stroke", (l) => pieceColour(l.i - 1))
-        .attr("d", (l) => l.d);
-      const dots =
-        step >= 3
-          ? [1, 2, 3].flatMap((i) =>
-              ts.filter((_, k) => k % 2 === 0).map((t, k) => ({ i, t, v: fromInsertion[2 * k]![i]! })),
-            )
-          : [];
-      f.layer("coef")
-        .selectAll<SVGCircleElement, (typeof dots)[number]>("circle")
-        .data(dots)
-        .join("circle")
-        .attr("r", 3.5)
-        .attr("fill", (d) => pieceColour(d.i - 1))
-        .attr("cx", (d) => r2(f.x(d.t)))
-        .attr("cy", (d) => r2(f.y(d.v)));
-      const printed =
-        step >= 4
-          ? [
-              ts
-                .map(
-                  (t, k) =>
-                    `${k === 0 ? "M" : "L"}${r2(f.x(t))},${r2(f.y(((2 - t) * t) / 2 + ((2 - t) * (t - 1)) / 2))}`,
-                )
-                .join(""),
-            ]
-          : [];
-      f.layer("printed")
-        .selectAll("path")
-        .data(printed)
-        .join("path")
-        .attr("class", "printed-coefficient")
-        .attr("d", (d) => d);
-      let gap = 0;
-      fromInsertion.forEach((v, k) => v.forEach((x, i) => (gap = Math.max(gap, Math.abs(x - fromBasis[k]![i]!)))));
-      const sumPrinted = (t: number) => (2 - t) ** 2 / 2 + ((2 - t) * t) / 2 + ((2 - t) * (t - 1)) / 2 + (t - 1) ** 2;
-      check.textContent = `At 41 values of t in [1, 2] the coefficients from insertion and the basis functions differ by at most ${gap === 0 ? "0" : gap.toExponential(1)}. The printed coefficients sum to ${fixed(sumPrinted(1.5))} at t = 3/2.`;
-      f.describe(
-        `The coefficients of p1, p2, p3 in f(t) for t in [1, 2]${step >= 3 ? ", from the insertions (dots)" : ""}${step >= 4 ? ", the kernel's basis functions (lines), which coincide with them, and the printed coefficient of p2 (dashed), which does not" : ""}.`,
-      );
-    }
+    // Nothing here changes with the state: the figure is drawn once, and the steps show its layers.
+    const ts = Array.from({ length: 41 }, (_, i) => 1 + i / 40);
+    const fromInsertion = ts.map((t) => evaluateByInsertion(UNIT, t).value);
+    const fromBasis = ts.map((t) => basis(UNIT.knots, UNIT.degree, t));
+    const path = (v: (t: number, k: number) => number) =>
+      ts.map((t, k) => `${k === 0 ? "M" : "L"}${r2(f.x(t))},${r2(f.y(v(t, k)))}`).join("");
+    const roles = [1, 2, 3];
+    f.layer("basis")
+      .selectAll("path")
+      .data(roles)
+      .join("path")
+      .attr("class", "basis")
+      .attr("stroke", (i) => pieceColour(i - 1))
+      .attr("d", (i) => path((_t, k) => fromBasis[k]![i]!));
+    const dots = roles.flatMap((i) => ts.flatMap((t, k) => (k % 2 === 0 ? [{ i, t, v: fromInsertion[k]![i]! }] : [])));
+    f.layer("coef")
+      .selectAll("circle")
+      .data(dots)
+      .join("circle")
+      .attr("r", 3.5)
+      .attr("fill", (d) => pieceColour(d.i - 1))
+      .attr("cx", (d) => r2(f.x(d.t)))
+      .attr("cy", (d) => r2(f.y(d.v)));
+    f.layer("printed")
+      .selectAll("path")
+      .data([0])
+      .join("path")
+      .attr("class", "printed-coefficient")
+      .attr("d", () => path(printedP2));
+    let gap = 0;
+    fromInsertion.forEach((v, k) => v.forEach((x, i) => (gap = Math.max(gap, Math.abs(x - fromBasis[k]![i]!)))));
+    const sumPrinted = (t: number) => (2 - t) ** 2 / 2 + printedP2(t) + (t - 1) ** 2;
+    check.textContent =
+      `At ${ts.length} values of t in [1, 2] the coefficients from insertion and the basis functions are ` +
+      `${agreement(gap)}. The printed coefficients sum to ${fixed(sumPrinted(1.5))} at t = 3/2.`;
 
-    return {
-      show(k) {
-        step = k;
-        reveal(root, k);
-        draw();
-      },
+    return (_state, step) => {
+      const dotted = step.from("f(t) in p₁, p₂, p₃");
+      const lined = step.from("The coefficients are the basis functions");
+      f.show("coef", dotted);
+      f.show("basis", lined);
+      f.show("printed", lined);
+      f.describe(
+        "The coefficients of p1, p2, p3 in f(t) for t in [1, 2]" +
+          (dotted ? ", from the insertions (dots)" : "") +
+          (lined
+            ? ", the basis functions (lines), which coincide with them, and the printed coefficient of p2 " +
+              "(dashed), which does not"
+            : "") +
+          ".",
+      );
     };
   },
-};
+});

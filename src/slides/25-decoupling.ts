@@ -1,185 +1,236 @@
-import { controlPolygon, type XY } from "../figures/controlPolygon.js";
-import { curveLayer } from "../figures/curve.js";
+import type { KnotVector } from "../deck/codecs.js";
+import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { r2 } from "../figures/frame.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
-import type { KnotEditor, KnotVectorValue } from "../figures/knotEditor.js";
+import { knotField, type KnotField } from "../figures/knotField.js";
 import { pieceColour } from "../figures/palette.js";
-import type { SlideContext, SlideSpec, SlideView } from "../deck/types.js";
-import { deCasteljau, decouple, type Spline } from "../kernel/index.js";
-import { DECOUPLE_DEFAULT, checkPieces, decouplingEditor, plan, splineFor } from "./decoupling-model.js";
-import { columns, knotVectorLink, para, reveal } from "./layout.js";
+import { planeFigure, type PlaneFigure } from "../figures/planeFigure.js";
+import { xys, type XY } from "../figures/xy.js";
+import { decouple } from "../kernel/index.js";
+import { agreement } from "../lecture/index.js";
+import {
+  CHECKS_PER_PIECE,
+  DECOUPLE_EXAMPLES,
+  DECOUPLE_KNOTS,
+  bezierPoint,
+  checkPieces,
+  plan,
+  splineFor,
+} from "../lecture/decoupling.js";
+import { columns, para } from "./layout.js";
 
 const QUESTION =
-  "Question: what is the connection between piece-wise Bézier and B-spline? For the knot vector $\\beta$, insert each $\\beta_i$ so that the multiplicity becomes $D$. Now read off the control points for each segment!";
+  "Question: what is the connection between piece-wise Bézier and B-spline? For the knot vector $\\beta$, " +
+  "insert each $\\beta_i$ so that the multiplicity becomes $D$. Now read off the control points for each segment!";
 
-type Stage = "plan" | "insert" | "pieces";
+/** "1 insertion", "3 insertions". */
+const count = (n: number, word: string) => `${n} ${word}${n === 1 ? "" : "s"}`;
 
-/** The three Decoupling pages share one figure, drawn in three stages. */
-function decouplingSlide(title: string, pages: string, stage: Stage, steps: string[]): SlideSpec {
+/** A Bézier polygon of the decoupled spline, drawn in the colour of piece i. */
+interface Piece {
+  points: readonly XY[];
+  i: number;
+}
+
+/** What the three Decoupling pages share: the question, two lines of status, the knot field, one figure. */
+interface Layout {
+  status: HTMLElement;
+  detail: HTMLElement;
+  field: KnotField;
+  fig: PlaneFigure;
+  insertion: ReturnType<typeof insertionLayer>;
+  /** Draws the Bézier polygons (and, with curves, each one's curve by de Casteljau) in the slide's own layer. */
+  pieces(pieces: readonly Piece[], curves: boolean): void;
+  /** The figure's text alternative: the title, the knot vector, and what the two lines say. */
+  describe(title: string, v: KnotVector): void;
+}
+
+function layout(root: HTMLElement, set: (patch: { knots: KnotVector }) => string | null): Layout {
+  const { text, figure } = columns(root, "even");
+  root.classList.add("dense");
+  para(text, QUESTION);
+  const status = para(text, "");
+  status.classList.add("eval-status");
+  const detail = para(text, "");
+  detail.classList.add("caption");
+  const field = knotField({ examples: DECOUPLE_EXAMPLES, input: (knots) => set({ knots }) });
+  figure.append(field.element);
+  const fig = planeFigure(figure, { readonly: true, height: 400, samplesPerSpan: 50, layers: ["pieces", "insertion"] });
+  const f = fig.frame;
+  const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y, labels: false });
+  const px = (q: XY) => `${r2(f.x(q[0]))},${r2(f.y(q[1]))}`;
   return {
-    title,
-    pages,
-    steps,
-    build(root: HTMLElement, ctx: SlideContext): SlideView {
-      const { text, figure } = columns(root, "even");
-      root.classList.add("dense");
-      para(text, QUESTION);
-      const status = para(text, "");
-      status.classList.add("eval-status");
-      const detail = para(text, "");
-      detail.classList.add("caption");
-      let value: KnotVectorValue = DECOUPLE_DEFAULT;
-      let step = 0;
-      const editor: KnotEditor = decouplingEditor((v) => {
-        value = v;
-        draw(0);
-        ctx.stateChanged();
-      });
-      figure.append(editor.element);
-      const f = frame(figure, {
-        width: 620,
-        height: 400,
-        x: [0, 8],
-        y: [0, 4],
-        label: "",
-        layers: ["curve", "pieces", "insertion", "polygon"],
-        margin: { top: 12, right: 12, bottom: 12, left: 12 },
-      });
-      const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: 50 });
-      const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y, labels: false });
-      const polygon = controlPolygon(f.layer("polygon"), {
-        x: f.x,
-        y: f.y,
-        readonly: true,
-        onMove: () => {},
-        label: () => "",
-      });
-
-      function draw(ms: number): void {
-        const spline = splineFor(value);
-        const D = value.degree;
-        const run = decouple(spline);
-        const total = run.steps.length;
-        curve.draw(spline);
-        const xy = (s: Spline) => s.points.map((p) => [p[0]!, p[1]!] as XY);
-        let shown: Spline = spline;
-        let pieces: { points: XY[]; i: number }[] = [];
-        insertion.draw(null, 0);
-        if (stage === "plan") {
-          polygon.draw(xy(spline));
-          const p = plan(value);
-          status.textContent = `${spline.points.length} control points, degree ${D}.`;
-          detail.textContent =
-            step === 0
-              ? `The knot vector [${value.knots.join(", ")}].`
-              : p.length === 0
-                ? "There is no interior knot: the spline is already one Bézier curve."
-                : `Raise ${p.map((k) => `${formatFraction(k.value)} (now ${k.has} time${k.has === 1 ? "" : "s"}) ${k.more} more time${k.more === 1 ? "" : "s"}`).join(", ")}: ${total} insertion${total === 1 ? "" : "s"} in all.`;
-        } else if (stage === "insert") {
-          // Step k shows insertion k; step 4 does every remaining one; step 5 colours the pieces.
-          const k = step === 0 ? 0 : step <= 3 ? Math.min(step, total) : total;
-          shown = k === 0 ? spline : run.steps[k - 1]!.spline;
-          const current = step >= 1 && step <= 3 && step <= total ? run.steps[step - 1]! : null;
-          if (current !== null) {
-            const before = step === 1 ? spline : run.steps[step - 2]!.spline;
-            insertion.draw({ before: xy(before), after: xy(current.spline), weights: current.weights }, ms);
-          }
-          polygon.draw(current === null && step < 5 ? xy(shown) : []);
-          if (step >= 5)
-            pieces = run.segments.map((s, i) => ({ points: s.points.map((p) => [p[0]!, p[1]!] as XY), i }));
-          status.textContent =
-            step === 0
-              ? `${total} insertion${total === 1 ? "" : "s"} to make: one per step.`
-              : step <= 3
-                ? step <= total
-                  ? `Insertion ${step} of ${total}: ${formatFraction(run.steps[step - 1]!.t)} now occurs ${run.steps[step - 1]!.multiplicityAfter} times; ${shown.points.length} control points.`
-                  : `No insertion ${step}: all ${total} are made.`
-                : step === 4
-                  ? total > 3
-                    ? `The remaining ${total - 3} insertions at once: ${shown.points.length} control points.`
-                    : `Nothing remains: all ${total} insertions are made.`
-                  : `Every interior knot has multiplicity ${D}: the polygon falls apart into ${run.segments.length} Bézier polygons of ${D + 1} points each.`;
-          detail.textContent = `Knot vector now [${shown.knots.map(formatFraction).join(", ")}].`;
-        } else {
-          // The pieces, each in its colour; from step 2 pulled apart around the middle.
-          const spread = step >= 2 ? 0.45 : 0;
-          const mid = (run.segments.length - 1) / 2;
-          pieces = run.segments.map((s, i) => ({
-            points: s.points.map((p) => [p[0]! + (i - mid) * spread, p[1]!] as XY),
-            i,
-          }));
-          polygon.draw([]);
-          f.layer("curve").classed("later", step >= 2);
-          const worst = checkPieces(spline);
-          status.textContent =
-            step === 0
-              ? "The decoupled polygon."
-              : `${run.segments.length} Bézier pieces of degree ${D}, on ${run.segments.map((s) => `[${formatFraction(s.interval[0])}, ${formatFraction(s.interval[1])}]`).join(", ")}.`;
-          detail.textContent =
-            step >= 3
-              ? `Each piece, drawn by de Casteljau on its own ${D + 1} points, is the B-spline on its interval: they differ by at most ${worst === 0 ? "0" : worst.toExponential(1)} at 21 points per piece.`
-              : "";
-        }
-        const g = f
-          .layer("pieces")
-          .selectAll<SVGGElement, (typeof pieces)[number]>("g.bezier-piece")
-          .data(pieces)
-          .join((e) => {
-            const gg = e.append("g").attr("class", "bezier-piece");
-            gg.append("polyline");
-            gg.append("path").attr("class", "piece-curve");
-            return gg;
-          });
-        g.attr("stroke", (p) => pieceColour(p.i)).attr("color", (p) => pieceColour(p.i));
-        g.select("polyline").attr("points", (p) => p.points.map((q) => `${r2(f.x(q[0]))},${r2(f.y(q[1]))}`).join(" "));
-        g.select("path.piece-curve").attr("d", (p) => {
-          if (stage !== "pieces" || step < 3) return null;
-          return Array.from({ length: 41 }, (_, k) => k / 40)
-            .map((s, k) => {
-              const v = deCasteljauPoint(p.points, s);
-              return `${k === 0 ? "M" : "L"}${r2(f.x(v[0]))},${r2(f.y(v[1]))}`;
-            })
-            .join("");
+    status,
+    detail,
+    field,
+    fig,
+    insertion,
+    pieces(pieces, curves) {
+      const g = f
+        .layer("pieces")
+        .selectAll<SVGGElement, Piece>("g.bezier-piece")
+        .data(pieces)
+        .join((e) => {
+          const gg = e.append("g").attr("class", "bezier-piece");
+          gg.append("polyline");
+          gg.append("path").attr("class", "piece-curve");
+          return gg;
         });
-        g.selectAll<SVGCircleElement, XY>("circle")
-          .data((p) => p.points)
-          .join("circle")
-          .attr("r", 5)
-          .attr("cx", (q) => r2(f.x(q[0])))
-          .attr("cy", (q) => r2(f.y(q[1])));
-        f.describe(
-          `${title}: the B-spline on [${value.knots.join(", ")}], degree ${D}. ${status.textContent} ${detail.textContent}`,
-        );
-      }
-
-      return {
-        show(k, animate) {
-          step = k;
-          reveal(root, k);
-          draw(animate ? ctx.duration() : 0);
-        },
-        ...knotVectorLink(editor, DECOUPLE_DEFAULT),
-      };
+      g.attr("stroke", (p) => pieceColour(p.i)).attr("color", (p) => pieceColour(p.i));
+      g.select("polyline").attr("points", (p) => p.points.map(px).join(" "));
+      g.select("path.piece-curve").attr("d", (p) =>
+        curves
+          ? Array.from({ length: 41 }, (_, k) => `${k === 0 ? "M" : "L"}${px(bezierPoint(p.points, k / 40))}`).join("")
+          : null,
+      );
+      g.selectAll<SVGCircleElement, XY>("circle")
+        .data((p) => p.points)
+        .join("circle")
+        .attr("r", 5)
+        .attr("cx", (q) => r2(f.x(q[0])))
+        .attr("cy", (q) => r2(f.y(q[1])));
+    },
+    describe(title, v) {
+      f.describe(
+        `${title}: the B-spline on [${v.knots.map(formatFraction).join(", ")}], degree ${v.degree}. ` +
+          `${status.textContent} ${detail.textContent}`,
+      );
     },
   };
 }
 
-const deCasteljauPoint = (points: readonly XY[], s: number): XY => {
-  const v = deCasteljau(points, s).value;
-  return [v[0]!, v[1]!];
-};
+const knotText = (knots: readonly number[]) => `[${knots.map(formatFraction).join(", ")}]`;
 
-export const decoupling = decouplingSlide("Decoupling", "25", "plan", ["What must be inserted"]);
-export const decouplingInsertions = decouplingSlide("Decoupling: the insertions", "26", "insert", [
-  "The first insertion",
-  "The second insertion",
-  "The third insertion",
-  "Every remaining insertion",
-  "The polygon falls apart",
-]);
-export const decouplingPieces = decouplingSlide("Decoupling: the Bézier pieces", "27", "pieces", [
-  "The pieces",
-  "Pull them apart",
-  "Each is a Bézier curve",
-]);
+const PLAN = "What must be inserted";
+
+export const decoupling = defineSlide({
+  title: "Decoupling",
+  pages: "25",
+  steps: [PLAN],
+  state: { knots: DECOUPLE_KNOTS },
+  build({ root, set }) {
+    const view = layout(root, set);
+    return ({ knots }, step, how) => {
+      view.field.show(knots, how.cause === "load");
+      const spline = splineFor(knots);
+      const total = decouple(spline).steps.length;
+      view.fig.draw(spline);
+      view.insertion.draw(null, 0);
+      view.pieces([], false);
+      const p = plan(knots);
+      view.status.textContent = `${spline.points.length} control points, degree ${knots.degree}.`;
+      view.detail.textContent = step.before(PLAN)
+        ? `The knot vector ${knotText(knots.knots)}.`
+        : p.length === 0
+          ? "There is no interior knot: the spline is already one Bézier curve."
+          : `Raise ${p
+              .map((k) => `${formatFraction(k.value)} (now ${count(k.has, "time")}) ${count(k.more, "more time")}`)
+              .join(", ")}: ${count(total, "insertion")} in all.`;
+      view.describe("Decoupling", knots);
+    };
+  },
+});
+
+/** The insertions shown one per step; the rest are made at once. */
+const ONE_BY_ONE = ["The first insertion", "The second insertion", "The third insertion"] as const;
+const REST = "Every remaining insertion";
+const APART = "The polygon falls apart";
+
+export const decouplingInsertions = defineSlide({
+  title: "Decoupling: the insertions",
+  pages: "26",
+  steps: [...ONE_BY_ONE, REST, APART],
+  state: { knots: DECOUPLE_KNOTS },
+  build({ root, set }) {
+    const view = layout(root, set);
+    return ({ knots }, step, how) => {
+      view.field.show(knots, how.cause === "load");
+      const spline = splineFor(knots);
+      const run = decouple(spline);
+      const total = run.steps.length;
+      const D = knots.degree;
+      // The insertion this step makes by itself (0 for the first), or -1 at the other steps.
+      const own = ONE_BY_ONE.findIndex((name) => step.is(name));
+      const made = step.before(ONE_BY_ONE[0]) ? 0 : own >= 0 ? Math.min(own + 1, total) : total;
+      // The polygon after each number of insertions, none made to all of them.
+      const polygons = [spline, ...run.steps.map((s) => s.spline)];
+      const shown = polygons[made]!;
+      const current = run.steps[own] ?? null;
+      const apart = step.from(APART);
+      // The curve is the spline's: no insertion changes it.
+      view.fig.curve.draw(spline);
+      view.fig.polygon.draw(xys(shown.points));
+      view.fig.show("polygon", current === null && !apart);
+      if (current === null) view.insertion.draw(null, 0);
+      else {
+        view.insertion.draw(
+          { before: xys(polygons[own]!.points), after: xys(current.spline.points), weights: current.weights },
+          how.ms,
+        );
+      }
+      view.pieces(apart ? run.segments.map((s, i) => ({ points: xys(s.points), i })) : [], false);
+      const single = ONE_BY_ONE.length;
+      const points = count(shown.points.length, "control point");
+      let said: string;
+      if (step.before(ONE_BY_ONE[0])) said = `${count(total, "insertion")} to make: one per step.`;
+      else if (current !== null) {
+        said =
+          `Insertion ${own + 1} of ${total}: ${formatFraction(current.t)} now occurs ` +
+          `${current.multiplicityAfter} times; ${points}.`;
+      } else if (own >= 0) {
+        said = `No insertion ${own + 1}: ${total === 0 ? "there is none to make" : `all ${total} are made`}.`;
+      } else if (step.is(REST)) {
+        said =
+          total > single
+            ? `The remaining ${count(total - single, "insertion")} at once: ${points}.`
+            : `Nothing remains: all ${count(total, "insertion")} are made.`;
+      } else {
+        said =
+          `Every interior knot has multiplicity ${D}: the polygon falls apart into ` +
+          `${count(run.segments.length, "Bézier polygon")} of ${D + 1} points each.`;
+      }
+      view.status.textContent = said;
+      view.detail.textContent = `Knot vector now ${knotText(shown.knots)}.`;
+      view.describe("Decoupling: the insertions", knots);
+    };
+  },
+});
+
+const PIECES = "The pieces";
+const PULL = "Pull them apart";
+const EACH = "Each is a Bézier curve";
+
+export const decouplingPieces = defineSlide({
+  title: "Decoupling: the Bézier pieces",
+  pages: "27",
+  steps: [PIECES, PULL, EACH],
+  state: { knots: DECOUPLE_KNOTS },
+  build({ root, set }) {
+    const view = layout(root, set);
+    return ({ knots }, step, how) => {
+      view.field.show(knots, how.cause === "load");
+      const spline = splineFor(knots);
+      const run = decouple(spline);
+      // The pieces, each in its colour; pulled apart around the middle.
+      const spread = step.from(PULL) ? 0.45 : 0;
+      const mid = (run.segments.length - 1) / 2;
+      view.fig.draw(spline, { visible: { polygon: false, curve: step.before(PULL) } });
+      view.insertion.draw(null, 0);
+      view.pieces(
+        run.segments.map((s, i) => ({ points: xys(s.points).map(([x, y]): XY => [x + (i - mid) * spread, y]), i })),
+        step.from(EACH),
+      );
+      const worst = checkPieces(spline);
+      const intervals = run.segments.map((s) => `[${formatFraction(s.interval[0])}, ${formatFraction(s.interval[1])}]`);
+      view.status.textContent = step.before(PIECES)
+        ? "The decoupled polygon."
+        : `${count(run.segments.length, "Bézier piece")} of degree ${knots.degree}, on ${intervals.join(", ")}.`;
+      view.detail.textContent = step.from(EACH)
+        ? `Each piece, drawn by de Casteljau on its own ${knots.degree + 1} points, is the B-spline on its ` +
+          `interval: at ${CHECKS_PER_PIECE} points per piece the two are ${agreement(worst)}.`
+        : "";
+      view.describe("Decoupling: the Bézier pieces", knots);
+    };
+  },
+});

@@ -1,30 +1,35 @@
-import type { SlideSpec } from "../deck/types.js";
+import { defineSlide } from "../deck/slide.js";
 import { para } from "./layout.js";
 
 /** The lecture's list of what it left out, each with where the deck goes further (or that it does not). */
-export const wrapUp: SlideSpec = {
+export const wrapUp = defineSlide({
   title: "Wrap-Up",
   pages: "28",
   steps: [],
-  build(root, ctx) {
+  build({ root, linkTo }) {
     root.classList.add("wrap-up");
     para(
       root,
       "This covers our discussion of splines. See my notes for much of the mathematics behind it. Things missing:",
     );
+    const a = (title: string, text = title) => `<a href="${linkTo(title)}">${text}</a>`;
     const items: [string, string][] = [
       [
         "End Conditions.",
-        "Not in this deck. Every knot vector here has its ends repeated exactly D times, so the curve starts at its first control point and ends at its last.",
+        "Not in this deck. Every knot vector here has its ends repeated exactly D times, so the curve starts at " +
+          "its first control point and ends at its last.",
       ],
       [
         "Subdivision.",
-        `Not as its own page, but its engine is here: inserting knots refines the polygon without changing the curve (<a href="${ctx.linkTo("The Knot Insertion")}">The Knot Insertion</a>), and inserting every knot D times cuts the curve into Bézier pieces (<a href="${ctx.linkTo("Decoupling: the insertions")}">Decoupling</a>).`,
+        "Not as its own page, but its engine is here: inserting knots refines the polygon without changing the " +
+          `curve (${a("The Knot Insertion")}), and inserting every knot D times cuts the curve into Bézier pieces ` +
+          `(${a("Decoupling: the insertions", "Decoupling")}).`,
       ],
       ["Use in tensor-product surfaces.", "Not in this deck."],
       [
         "Plot of the basis functions.",
-        `Now in the deck: <a href="${ctx.linkTo("Basis Functions")}">Basis Functions</a> plots those of [0,0,1,2,2], and <a href="${ctx.linkTo("Basis Functions: any knot vector")}">the next page</a> those of any knot vector you type.`,
+        `Now in the deck: ${a("Basis Functions")} plots those of [0,0,1,2,2], and ` +
+          `${a("Basis Functions: any knot vector", "the next page")} those of any knot vector you type.`,
       ],
     ];
     const list = document.createElement("ul");
@@ -33,8 +38,9 @@ export const wrapUp: SlideSpec = {
     root.append(list);
     para(
       root,
-      "Every figure of this deck is drawn by one small spline kernel; press O for the contents, or Home to start again.",
+      "Every figure of this deck is drawn by one small spline kernel; press O for the contents, " +
+        "or Home to start again.",
     ).classList.add("caption");
-    return { show() {} };
+    return () => {};
   },
-};
+});

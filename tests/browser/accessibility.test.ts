@@ -47,7 +47,8 @@ describe("accessibility", () => {
         for (const v of violations) {
           if (v.impact === "serious" || v.impact === "critical")
             found.push(
-              `slide ${i + 1} step ${step}: ${v.id} (${v.impact}) ${v.help}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`,
+              `slide ${i + 1} step ${step}: ${v.id} (${v.impact}) ${v.help}: ` +
+                v.nodes.map((n) => n.target.join(" ")).join(", "),
             );
         }
       }
@@ -56,7 +57,7 @@ describe("accessibility", () => {
     await page.context().close();
   }, 300_000);
 
-  it("announces the slide change once, names every figure by what it shows, and moves focus to the new title", async () => {
+  it("announces the slide change once, names every figure by what it shows, focuses the new title", async () => {
     const { page } = await open(deckUrl("index.html#/1"));
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => page.locator(".announcer").innerText()).toMatch(/^Slide 2 of \d+: An Issue$/);

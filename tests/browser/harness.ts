@@ -110,7 +110,8 @@ export async function visibleMarkup(page: Page): Promise<string> {
         )
         .sort()
         .join(" ");
-      return `<${n.tagName.toLowerCase()} ${attrs}>${[...n.childNodes].map(walk).join("")}</${n.tagName.toLowerCase()}>`;
+      const tag = n.tagName.toLowerCase();
+      return `<${tag} ${attrs}>${[...n.childNodes].map(walk).join("")}</${tag}>`;
     };
     return walk(document.querySelector("section.slide:not([hidden])")!);
   });

@@ -1,108 +1,335 @@
+import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
-import { deckUrl, drag, on, SLIDE, useBrowser } from "./harness.js";
+import { readNumber } from "../../src/deck/codecs.js";
+import { fixed } from "../../src/figures/fraction.js";
+import { countDimension, polynomialPieces, type Spline } from "../../src/kernel/index.js";
+import {
+  B,
+  DEFECT_AT,
+  DEFECT_OFFSETS,
+  O,
+  PIECEWISE_KNOTS,
+  PIECEWISE_VALUES,
+  defectSpline,
+} from "../../src/lecture/index.js";
+import { drag, on, url, useBrowser, visibleMarkup } from "./harness.js";
 
 const { open } = useBrowser();
 
-describe("Piece-wise Polynomials and its picture", () => {
+/** The slide's state as its link carries it. */
+const linkParams = (page: Page) => new URLSearchParams(page.url().split("?")[1] ?? "");
+const listIn = (page: Page, key: string) =>
+  (linkParams(page).get(key) ?? "").split(",").map((x) => readNumber(x) ?? Number.NaN);
+
+/**
+ * The derivatives 0..orders of both pieces at t, from the kernel's polynomial pieces (powers of t),
+ * independently of how the slides sample them: [left piece's, right piece's] for each order.
+ */
+function sides(spline: Spline, t: number, left: number, right: number, orders: number): [number, number][] {
+  const pieces = polynomialPieces(spline);
+  const derivative = (piece: number, order: number) =>
+    pieces[piece]!.coefficients.reduce((sum, c, j) => {
+      if (j < order) return sum;
+      let factor = 1;
+      for (let k = 0; k < order; k++) factor *= j - k;
+      return sum + factor * c[0]! * t ** (j - order);
+    }, 0);
+  return Array.from({ length: orders + 1 }, (_, order) => [derivative(left, order), derivative(right, order)]);
+}
+
+const piecewise = (values: readonly number[]): Spline => ({
+  degree: 3,
+  knots: PIECEWISE_KNOTS,
+  points: values.map((v) => [v]),
+});
+
+/** What the table of "the picture" must say at α₂ = 1 for these control values. */
+const pictureRows = (values: readonly number[]) =>
+  sides(piecewise(values), 1, 0, 1, 2).map(([l, r]) =>
+    Math.abs(l - r) <= 1e-9 * Math.max(1, Math.abs(l)) ? "equal" : `jumps by ${fixed(r - l)}`,
+  );
+
+/** The value a handle's accessible name ends with. */
+const handleValues = (page: Page) =>
+  on(page, "circle.handle").evaluateAll((cs) => cs.map((c) => (c.getAttribute("aria-label") ?? "").split(": ").pop()));
+
+describe("Piece-wise Polynomials", () => {
+  it("shows the breakpoints, then one polynomial on each interval, each in its own colour", async () => {
+    const { page, errors } = await open(url("Piece-wise Polynomials", "/1"));
+    expect(await on(page, ".break-label").allTextContents()).toEqual(["α₁", "α₂", "α₃", "α₄"]);
+    expect(await on(page, ".break-label").first().isVisible()).toBe(true);
+    expect(await on(page, "path.piece").first().isVisible()).toBe(false);
+    expect(await on(page, "circle.handle").first().isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, "circle.handle").first().isVisible()).toBe(true);
+    expect(await on(page, "path.piece").count()).toBe(3);
+    const strokes = await on(page, "path.piece").evaluateAll((ps) => ps.map((p) => p.getAttribute("stroke")));
+    expect(new Set(strokes).size).toBe(3);
+    expect(await on(page, ".caption").innerText()).toBe(
+      "Here D = 3 and k = 4: α = (0, 1, 2, 3), so 3 cubics p₁, …, p₃, each in its own colour. " +
+        "Drag the control values to change f.",
+    );
+    expect(errors).toEqual([]);
+  });
+
+  it("keeps a dragged value in its link, opens that link to the same picture, and resets", async () => {
+    const { page, errors } = await open(url("Piece-wise Polynomials", "/2"));
+    await drag(page, "circle.handle", 3, 0, 40);
+    await expect.poll(() => page.url()).toMatch(/\?v=/);
+    const v = listIn(page, "v");
+    expect(v).toHaveLength(PIECEWISE_VALUES.length);
+    v.forEach((x, i) =>
+      i === 3 ? expect(x).toBeLessThan(PIECEWISE_VALUES[3]! - 0.1) : expect(x).toBe(PIECEWISE_VALUES[i]),
+    );
+    expect((await handleValues(page))[3]).toBe(v[3]!.toFixed(2));
+    const linked = await open(page.url());
+    expect(await visibleMarkup(linked.page)).toBe(await visibleMarkup(page));
+    await on(page, ".slide-reset").click();
+    await expect.poll(() => page.url()).toMatch(/#\/4\/2$/);
+    expect(await handleValues(page)).toEqual(PIECEWISE_VALUES.map((x) => x.toFixed(2)));
+    expect(await on(page, ".slide-reset").isDisabled()).toBe(true);
+    expect(errors).toEqual([]);
+    expect(linked.errors).toEqual([]);
+  });
+
+  it("refuses a control value in a link outside the figure, naming it, and keeps the lecture's values", async () => {
+    const { page } = await open(url("Piece-wise Polynomials", "/2?v=1,1,1,1,1,1,9"));
+    await expect
+      .poll(() => page.locator(".toast").innerText())
+      .toBe(
+        'The control values in this link ("1,1,1,1,1,1,9") must hold numbers between -0.5 and 3.5; 9 is not. ' +
+          "The slide keeps what it showed.",
+      );
+    expect(await handleValues(page)).toEqual(PIECEWISE_VALUES.map((x) => x.toFixed(2)));
+    await expect.poll(() => page.url()).toMatch(/#\/4\/2$/);
+  });
+});
+
+describe("Piece-wise Polynomials: the picture", () => {
+  const title = "Piece-wise Polynomials: the picture";
+  const rows = (page: Page) =>
+    on(page, ".limits tbody tr")
+      .allInnerTexts()
+      .then((rs) => rs.map((r) => r.split("\t").pop()));
+
   it("keeps f and f′ continuous at α₂ while the control values are dragged; f″ jumps", async () => {
-    const { page, errors } = await open(deckUrl(`index.html#/${SLIDE["Piece-wise Polynomials: the picture"]}/4`));
-    const rows = async () => (await on(page, ".limits tbody tr").allInnerTexts()).map((r) => r.split("\t").pop());
-    expect(await rows()).toEqual(["equal", "equal", "jumps by -25.200"]);
+    const { page, errors } = await open(url(title, "/4"));
+    expect(pictureRows(PIECEWISE_VALUES)).toEqual(["equal", "equal", "jumps by -25.200"]);
+    expect(await rows(page)).toEqual(pictureRows(PIECEWISE_VALUES));
     expect(await on(page, ".caption").first().innerText()).toBe(
       "So f is C¹ at α₂ and no more: its knot appears 2 times (defect 2), leaving C¹.",
     );
     await drag(page, "circle.handle", 2, 0, -50);
-    const after = await rows();
-    expect(after.slice(0, 2)).toEqual(["equal", "equal"]);
-    expect(after[2]).not.toBe("jumps by -25.200");
     await expect.poll(() => page.url()).toMatch(/\?v=/);
+    const v = listIn(page, "v");
+    expect(v[2]).toBeGreaterThan(PIECEWISE_VALUES[2]! + 0.1);
+    const expected = pictureRows(v);
+    expect(expected.slice(0, 2)).toEqual(["equal", "equal"]);
+    expect(expected[2]).not.toBe("jumps by -25.200");
+    expect(await rows(page)).toEqual(expected);
+    expect(await on(page, ".caption").first().innerText()).toMatch(/^So f is C¹ at α₂ and no more/);
     expect(errors).toEqual([]);
-    await page.context().close();
   });
 
-  it("colours each of the three pieces and follows a dragged value", async () => {
-    const { page } = await open(deckUrl(`index.html#/${SLIDE["Piece-wise Polynomials"]}/2`));
-    expect(await on(page, "path.piece").count()).toBe(3);
-    const strokes = await on(page, "path.piece").evaluateAll((ps) => ps.map((p) => p.getAttribute("stroke")));
-    expect(new Set(strokes).size).toBe(3);
-    const before = await on(page, "path.piece").nth(1).getAttribute("d");
-    await drag(page, "circle.handle", 3, 0, 40);
-    expect(await on(page, "path.piece").nth(1).getAttribute("d")).not.toBe(before);
-    await page.context().close();
+  it("shows f′ from the second step and f″ from the third", async () => {
+    const { page } = await open(url(title, "/1"));
+    const panel = (name: string) => on(page, `svg.figure[aria-label^="The graph of ${name}:"]`);
+    expect(await panel("f′").isVisible()).toBe(false);
+    expect(await panel("f″").isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => panel("f′").isVisible()).toBe(true);
+    expect(await panel("f″").isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => panel("f″").isVisible()).toBe(true);
+    expect(await panel("f′").getAttribute("aria-label")).toBe("The graph of f′: at α₂ = 1 it has no jump.");
+    expect(await panel("f″").getAttribute("aria-label")).toBe(
+      "The graph of f″: at α₂ = 1 it jumps from 13.20 to -12.00.",
+    );
+  });
+
+  it("opens the control values of a link, and refuses a link with too few of them", async () => {
+    const edited = [0.6, 2.6, 2, 2.8, 0.4, 1.6, 2.4];
+    const { page } = await open(url(title, `/4?v=${edited.join(",")}`));
+    expect(await handleValues(page)).toEqual(edited.map((x) => x.toFixed(2)));
+    expect(await rows(page)).toEqual(pictureRows(edited));
+    expect(pictureRows(edited)[2]).not.toBe(pictureRows(PIECEWISE_VALUES)[2]);
+    const bad = await open(url(title, "/4?v=1,2"));
+    await expect
+      .poll(() => bad.page.locator(".toast").innerText())
+      .toBe('The control values in this link ("1,2") must have 7 numbers; it has 2. The slide keeps what it showed.');
+    expect(await rows(bad.page)).toEqual(pictureRows(PIECEWISE_VALUES));
   });
 });
 
 describe("Defect", () => {
-  const n = SLIDE.Defect;
+  const title = "Defect";
+  const cells = (page: Page) =>
+    on(page, ".limits tbody tr")
+      .allInnerTexts()
+      .then((rs) => rs.map((r) => r.split("\t")));
+  /** The table the slide must show for defect d and these offsets: order, p₁, p₂, verdict. */
+  const table = (d: number, offsets: readonly number[]) =>
+    sides(defectSpline(d, offsets), DEFECT_AT, 0, d === 0 ? 0 : 1, 3).map(([l, r], order) => [
+      ["p", "p′", "p″", "p‴"][order],
+      fixed(l),
+      fixed(r),
+      order <= 3 - d ? "forced equal" : "free",
+    ]);
+
   it("forces derivatives 0 to D − d to agree, for each defect d chosen", async () => {
-    const { page, errors } = await open(deckUrl(`index.html#/${n}/3`));
-    const forced = () => on(page, ".limits tbody tr.forced").count();
-    expect(await forced()).toBe(3);
-    for (const [d, count] of [
-      [0, 4],
-      [2, 2],
-      [3, 1],
-    ] as const) {
+    const { page, errors } = await open(url(title, "/3"));
+    expect(await cells(page)).toEqual(table(1, DEFECT_OFFSETS));
+    for (const d of [0, 2, 3]) {
       await on(page, `.defect-controls input[value="${d}"]`).check();
-      expect(await forced()).toBe(count);
-      const rows = await on(page, ".limits tbody tr.forced").allInnerTexts();
-      for (const r of rows) {
-        const [, left, right] = r.split("\t");
-        expect(left).toBe(right);
-      }
+      expect(await cells(page)).toEqual(table(d, DEFECT_OFFSETS));
+      expect(await on(page, ".limits tbody tr.forced").count()).toBe(4 - d);
+      for (const [, left, right] of await cells(page).then((c) => c.slice(0, 4 - d))) expect(left).toBe(right);
     }
-    await expect.poll(() => page.url()).toMatch(/\?d=3$/);
+    await expect.poll(() => page.url()).toMatch(/#\/6\/3\?d=3$/);
     expect(errors).toEqual([]);
-    await page.context().close();
   });
 
-  it("lets the free coefficients of p₂ be dragged while the forced ones follow p₁", async () => {
-    const { page } = await open(deckUrl(`index.html#/${n}/4`));
-    const cells = async () => (await on(page, ".limits tbody tr").allInnerTexts()).map((r) => r.split("\t"));
-    const before = await cells();
+  it("lets the free coefficients of p₂ be dragged at the last step while those of p₁ stay", async () => {
+    const { page, errors } = await open(url(title, "/4"));
+    expect(await on(page, "circle.handle.free").count()).toBe(1);
     await drag(page, "circle.handle", 4, 0, -60);
-    const after = await cells();
-    expect(after.slice(0, 3)).toEqual(before.slice(0, 3));
-    expect(after[3]![2]).not.toBe(before[3]![2]);
-    expect(after[3]![1]).toBe(before[3]![1]);
-    // A point of p₁ does not move.
-    const fixed = await on(page, "circle.handle").nth(1).getAttribute("cy");
+    await expect.poll(() => page.url()).toMatch(/\?free=/);
+    const free = listIn(page, "free");
+    expect(free[0]).toBeGreaterThan(DEFECT_OFFSETS[0]! + 0.1);
+    expect(free.slice(1)).toEqual(DEFECT_OFFSETS.slice(1));
+    const after = await cells(page);
+    expect(after).toEqual(table(1, free));
+    // p₁'s column and the forced rows are p₁'s: the same as before the drag.
+    expect(after.map((r) => r[1])).toEqual(table(1, DEFECT_OFFSETS).map((r) => r[1]));
+    // A point of p₁ does not move, and the link stays.
+    const link = page.url();
+    const fixedAt = await on(page, "circle.handle").nth(1).getAttribute("cy");
     await drag(page, "circle.handle", 1, 0, 50);
-    expect(await on(page, "circle.handle").nth(1).getAttribute("cy")).toBe(fixed);
-    await page.context().close();
+    expect(await on(page, "circle.handle").nth(1).getAttribute("cy")).toBe(fixedAt);
+    expect(page.url()).toBe(link);
+    expect(errors).toEqual([]);
   });
 
-  it("shows p₁ = p₂ for the answer, and refuses a defect in a link that is not 0 to 3", async () => {
-    const answer = await open(deckUrl(`index.html#/${n}/2`));
-    expect(await on(answer.page, "path.piece").count()).toBe(1);
-    expect(await on(answer.page, "svg.figure").getAttribute("aria-label")).toBe(
+  it("moves a free coefficient with the arrow keys by 1% of the figure, and not before its step", async () => {
+    const { page } = await open(url(title, "/3"));
+    expect(await on(page, "circle.handle.free").count()).toBe(0);
+    await drag(page, "circle.handle", 4, 0, -60);
+    expect(await cells(page)).toEqual(table(1, DEFECT_OFFSETS));
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, "circle.handle.free").count()).toBe(1);
+    await on(page, "circle.handle.free").focus();
+    await page.keyboard.press("ArrowUp");
+    // The figure spans y from -1.5 to 3.5: one press is 0.05.
+    await expect.poll(() => page.url()).toMatch(/#\/6\/4\?free=-1.55,1.2,-1$/);
+    expect(await cells(page)).toEqual(table(1, [-1.55, 1.2, -1]));
+  });
+
+  it("shows p₁ = p₂ for the answer", async () => {
+    const { page } = await open(url(title, "/2"));
+    expect(await on(page, "path.piece").count()).toBe(1);
+    expect(await on(page, "svg.figure").getAttribute("aria-label")).toBe(
       "Defect 0 at α₂ = 1: p₁ and p₂ are one cubic on [0, 2].",
     );
-    await answer.page.context().close();
-    const bad = await open(deckUrl(`index.html#/${n}/3?d=7`));
-    expect(await bad.page.locator(".toast").innerText()).toMatch(
-      /The defect in this link \("7"\) must be 0, 1, 2 or 3/,
-    );
+  });
+
+  it("opens a defect and free coefficients from a link, and refuses a defect that is not 0 to 3", async () => {
+    const { page } = await open(url(title, "/4?d=2&free=0.5,-1,0.3"));
+    expect(await on(page, ".defect-controls input:checked").getAttribute("value")).toBe("2");
+    expect(await cells(page)).toEqual(table(2, [0.5, -1, 0.3]));
+    expect(await on(page, "circle.handle.free").count()).toBe(2);
+    const bad = await open(url(title, "/3?d=7"));
+    await expect
+      .poll(() => bad.page.locator(".toast").innerText())
+      .toBe('The defect in this link ("7") must be one of 0, 1, 2, 3. The slide keeps what it showed.');
     expect(await on(bad.page, ".defect-controls input:checked").getAttribute("value")).toBe("1");
-    await bad.page.context().close();
+    expect(await cells(bad.page)).toEqual(table(1, DEFECT_OFFSETS));
+    await bad.page.goto(url(title, "/3?free=9,0,0"));
+    await expect
+      .poll(() => bad.page.locator(".toast").innerText())
+      .toBe(
+        'The free coefficients in this link ("9,0,0") must hold numbers between -5 and 5; 9 is not. ' +
+          "The slide keeps what it showed.",
+      );
+    expect(await cells(bad.page)).toEqual(table(1, DEFECT_OFFSETS));
   });
 });
 
 describe("Free Dimensions", () => {
-  it("counts D + 1 + d₂ + … from the kernel, and replays the count for a new knot vector", async () => {
-    const { page, errors } = await open(deckUrl(`index.html#/${SLIDE["Free Dimensions"]}/3`));
+  const title = "Free Dimensions";
+  const totals = (page: Page) => on(page, "g.piece-box text.total").allTextContents();
+  /** The sum the slide must write, from the kernel's count. */
+  const sumOf = (knots: readonly number[], degree: number) => {
+    const c = countDimension(knots, degree);
+    const terms = [degree + 1, ...c.junctions.map((j) => j.defect)];
+    const m = knots.length;
+    return (
+      `Here: ${terms.join(" + ")} = ${c.dimension}, ` + `which is m − D + 1 = ${m} − ${degree} + 1 = ${m - degree + 1}.`
+    );
+  };
+
+  it("counts D + 1 + d₂ + … from the kernel, and keeps it while a typed knot vector is refused", async () => {
+    const { page, errors } = await open(url(title, "/3"));
     const sum = on(page, ".count-sum");
-    expect(await sum.innerText()).toBe("Here: 4 + 1 + 2 = 7, which is m − D + 1 = 9 − 3 + 1 = 7.");
-    expect(await on(page, "g.piece-box text.total").allTextContents()).toEqual(["= 4", "= 5", "= 7"]);
+    expect(sumOf(B.knots, B.degree)).toBe("Here: 4 + 1 + 2 = 7, which is m − D + 1 = 9 − 3 + 1 = 7.");
+    expect(await sum.innerText()).toBe(sumOf(B.knots, B.degree));
+    expect(await totals(page)).toEqual(["= 4", "= 5", "= 7"]);
     await on(page, ".knot-text").fill("0 0 1 1 2 3 3 4 4");
     await on(page, ".knot-degree").fill("2");
-    expect(await sum.innerText()).toBe("Here: 3 + 2 + 1 + 2 = 8, which is m − D + 1 = 9 − 2 + 1 = 8.");
+    const typed = [0, 0, 1, 1, 2, 3, 3, 4, 4];
+    expect(await sum.innerText()).toBe(sumOf(typed, 2));
+    expect(await totals(page)).toEqual(["= 3", "= 5", "= 6", "= 8"]);
+    await expect.poll(() => page.url()).toMatch(/\?knots=0,0,1,1,2,3,3,4,4&degree=2$/);
     await on(page, ".knot-text").fill("0 0 1 1 1 2 2");
-    expect(await on(page, ".knot-message").innerText()).toMatch(
-      /^Knot 3 \(1\) occurs 3 times; a degree-2 knot vector allows at most 2\./,
+    expect(await on(page, ".knot-message").innerText()).toBe(
+      "Knot 3 (1) occurs 3 times; a degree-2 knot vector allows at most 2. " +
+        "The figures still show [0, 0, 1, 1, 2, 3, 3, 4, 4], degree 2.",
     );
-    expect(await sum.innerText()).toBe("Here: 3 + 2 + 1 + 2 = 8, which is m − D + 1 = 9 − 2 + 1 = 8.");
+    expect(await sum.innerText()).toBe(sumOf(typed, 2));
+    expect(page.url()).toMatch(/\?knots=0,0,1,1,2,3,3,4,4&degree=2$/);
     expect(errors).toEqual([]);
-    await page.context().close();
+  });
+
+  it("counts p₁ first, then each further piece, and writes the sum at the last step", async () => {
+    const { page } = await open(url(title, "/1"));
+    const opacity = () => on(page, "g.piece-box").evaluateAll((gs) => gs.map((g) => g.getAttribute("opacity")));
+    expect(await opacity()).toEqual(["1", "0", "0"]);
+    expect(await on(page, ".count-sum").isVisible()).toBe(false);
+    expect(await on(page, "svg.figure").last().getAttribute("aria-label")).toBe(
+      "The count for [0, 0, 0, 1, 2, 2, 4, 4, 4], degree 3: p1 brings 4, total 4.",
+    );
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(opacity).toEqual(["1", "1", "1"]);
+    expect(await on(page, ".count-sum").isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, ".count-sum").isVisible()).toBe(true);
+  });
+
+  it("takes the lecture's examples, and the deck's Reset brings B back", async () => {
+    const { page } = await open(url(title, "/3"));
+    await on(page, ".knot-example", { hasText: /^O$/ }).click();
+    await expect.poll(() => page.url()).toMatch(/\?knots=0,0,0,2,4,4,4&degree=3$/);
+    expect(await totals(page)).toEqual(["= 4", "= 5"]);
+    expect(await on(page, ".count-sum").innerText()).toBe(sumOf(O.knots, O.degree));
+    await on(page, ".slide-reset").click();
+    await expect.poll(() => page.url()).toMatch(/#\/7\/3$/);
+    expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 2, 2, 4, 4, 4]");
+    expect(await totals(page)).toEqual(["= 4", "= 5", "= 7"]);
+  });
+
+  it("opens a knot vector from a link, and refuses one the kernel does not allow, keeping B", async () => {
+    const { page } = await open(url(title, "/3?knots=0,0,1,1,2,3,3,4,4&degree=2"));
+    expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 1, 1, 2, 3, 3, 4, 4]");
+    expect(await on(page, ".knot-degree").inputValue()).toBe("2");
+    expect(await totals(page)).toEqual(["= 3", "= 5", "= 6", "= 8"]);
+    const bad = await open(url(title, "/3?knots=0,0,1,1,1,2,2&degree=2"));
+    await expect
+      .poll(() => bad.page.locator(".toast").innerText())
+      .toBe(
+        "The knot vector in this link was refused: Knot 3 (1) occurs 3 times; a degree-2 knot vector allows " +
+          "at most 2. The slide keeps what it showed.",
+      );
+    expect(await on(bad.page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 2, 2, 4, 4, 4]");
+    expect(await on(bad.page, ".count-sum").innerText()).toBe(sumOf(B.knots, B.degree));
+    await expect.poll(() => bad.page.url()).toMatch(/#\/7\/3$/);
   });
 });

@@ -1,7 +1,41 @@
+import type { Page } from "playwright-core";
+import { polygonContains } from "d3-polygon";
 import { describe, expect, it } from "vitest";
+import { fixed, formatFraction } from "../../src/figures/fraction.js";
+import type { XY } from "../../src/figures/xy.js";
+import {
+  basis,
+  deCasteljau,
+  evaluate,
+  evaluateByInsertion,
+  evaluateMany,
+  support,
+  type Spline,
+} from "../../src/kernel/index.js";
+import { agreement, B, B_VALUES, bezierSpline, SMALL } from "../../src/lecture/index.js";
 import { drag, on, SHOTS, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
+
+/** The control points a slide's draggable points are named with: "p1 at (0.50, 0.60)" → [0.5, 0.6]. */
+async function namedPoints(page: Page, prefix: string): Promise<XY[]> {
+  const labels = await on(page, `[aria-label^="${prefix}"][aria-roledescription="draggable point"]`).evaluateAll(
+    (els) => els.map((e) => e.getAttribute("aria-label") ?? ""),
+  );
+  return labels.map((l): XY => {
+    const m = /\((-?[\d.]+), (-?[\d.]+)\)$/.exec(l)!;
+    return [Number(m[1]), Number(m[2])];
+  });
+}
+
+/** The state the address keeps now: its parameters. */
+const linked = (page: Page) => new URLSearchParams(page.url().split("?")[1] ?? "");
+const readPoints = (text: string): XY[] =>
+  text.split(";").map((p): XY => [Number(p.split(",")[0]), Number(p.split(",")[1])]);
+const label = (prefix: string, p: XY) => `${prefix} at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`;
+const toast = (page: Page) => page.locator(".toast").innerText();
+const SUB = "₀₁₂₃₄₅₆₇₈₉";
+const sub = (n: number) => [...String(n)].map((d) => SUB[Number(d)]).join("");
 
 describe("Knot insertion", () => {
   it("writes each η of Gr(A) as a convex combination of two ξ, as the lecture does for 2 into O", async () => {
@@ -19,7 +53,8 @@ describe("Knot insertion", () => {
     expect(await on(page, ".formulas p").first().innerText()).toMatch(/^Inserting 1:/);
     await page.mouse.click(box.x + box.width - 1, box.y + box.height / 2);
     expect(await on(page, ".knot-message").innerText()).toBe(
-      "4 is an end of the domain and occurs 3 times, the most a degree-3 knot vector allows; it cannot be inserted again.",
+      "4 is an end of the domain and occurs 3 times, the most a degree-3 knot vector allows; " +
+        "it cannot be inserted again.",
     );
     await page.context().close();
     await open(url("The Knot Insertion", "/4")).then(async ({ page: p }) => {
@@ -30,9 +65,44 @@ describe("Knot insertion", () => {
     });
     expect(errors).toEqual([]);
   });
+});
 
-  it("shows q₃ and q₄ on the edges of the plane polygon (Pictorially)", async () => {
-    const { page } = await open(url("Pictorially", "/4"));
+describe("Pictorially", () => {
+  const handles = (page: Page) =>
+    on(page, '[aria-roledescription="draggable point"]').evaluateAll((els) =>
+      els.map((e) => e.getAttribute("aria-label")),
+    );
+  /** Centres in pixels: of P's points, and of the new points that are true combinations (q₃, q₄). */
+  const centres = (page: Page, selector: string) =>
+    on(page, selector).evaluateAll((els) =>
+      els.map((e) => [Number(e.getAttribute("cx")), Number(e.getAttribute("cy"))] as const),
+    );
+  /** q₃ halves the edge p₂p₃ and q₄ the edge p₃p₄, on screen as in the plane. */
+  async function expectMidpoints(page: Page): Promise<void> {
+    const p = await centres(page, '[aria-roledescription="draggable point"]');
+    const q = await centres(page, "g.q.mixed circle");
+    expect(q).toHaveLength(2);
+    for (const [k, [a, b]] of [
+      [0, [1, 2]],
+      [1, [2, 3]],
+    ] as const) {
+      expect(q[k]![0]).toBeCloseTo((p[a]![0] + p[b]![0]) / 2, 1);
+      expect(q[k]![1]).toBeCloseTo((p[a]![1] + p[b]![1]) / 2, 1);
+    }
+  }
+
+  it("shows q₃, then q₄, on the edges of the plane polygon, then the new polygon", async () => {
+    const { page, errors } = await open(url("Pictorially", "/2"));
+    const weights = async () => (await on(page, ".weight-label").allTextContents()).filter((t) => t !== "");
+    expect(await weights()).toEqual(["1/2·p2 + 1/2·p3"]);
+    expect(await on(page, ".new-polygon").isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(weights).toEqual(["1/2·p2 + 1/2·p3", "1/2·p3 + 1/2·p4"]);
+    expect(await on(page, ".new-polygon").isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, ".new-polygon").isVisible()).toBe(true);
+    // Q: the six points of P(A), two of them new.
+    expect(await on(page, "g.q").count()).toBe(6);
     const tex = await on(page, ".formulas annotation").allTextContents();
     expect(tex).toEqual([
       "\\tfrac{4}{3} = \\tfrac{1}{2} \\cdot \\tfrac{2}{3} + \\tfrac{1}{2} \\cdot 2",
@@ -40,21 +110,74 @@ describe("Knot insertion", () => {
       "q_3 = \\tfrac{1}{2}\\, p_2 + \\tfrac{1}{2}\\, p_3",
       "q_4 = \\tfrac{1}{2}\\, p_3 + \\tfrac{1}{2}\\, p_4",
     ]);
-    expect(await on(page, "g.q.mixed").count()).toBe(2);
+    expect(await on(page, "p", { hasText: "The other points of" }).isVisible()).toBe(true);
+    await expectMidpoints(page);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("keeps q₃ and q₄ at the midpoints while a point of P is dragged, and the link keeps the points", async () => {
+    const { page } = await open(url("Pictorially", "/4"));
+    const before = await namedPoints(page, "p");
+    expect(before).toHaveLength(5);
+    await drag(page, '[aria-label^="p3 at"]', 0, 40, 60);
+    await expect.poll(() => linked(page).get("p")).not.toBeNull();
+    const after = readPoints(linked(page).get("p")!);
+    // Dragged right and down: only p3 moved.
+    expect(after[2]![0]).toBeGreaterThan(before[2]![0]);
+    expect(after[2]![1]).toBeLessThan(before[2]![1]);
+    expect(after.filter((_, i) => i !== 2)).toEqual(before.filter((_, i) => i !== 2));
+    expect(await handles(page)).toEqual(after.map((q, i) => label(`p${i + 1}`, q)));
+    await expectMidpoints(page);
+    // The engine's Reset brings the lecture's points back, and the link loses them.
+    await on(page, ".slide-reset").click();
+    await expect.poll(() => handles(page)).toEqual(before.map((q, i) => label(`p${i + 1}`, q)));
+    await expect.poll(() => page.url()).toMatch(/#\/18\/4$/);
+    await page.context().close();
+  });
+
+  it("opens the points of a link, and refuses a link with too few points, keeping what it shows", async () => {
+    const points = "1,1;2,3;4,3.5;6,1;7,3";
+    const { page, errors } = await open(url("Pictorially", `/4?p=${points}`));
+    const expected = readPoints(points).map((q, i) => label(`p${i + 1}`, q));
+    expect(await handles(page)).toEqual(expected);
+    await expectMidpoints(page);
+    await page.evaluate(() => (location.hash = "#/18/4?p=1,1;2,3"));
+    await expect
+      .poll(() => toast(page))
+      .toBe(
+        'The control polygon in this link ("1,1;2,3") must have 5 points; it has 2. The slide keeps what it showed.',
+      );
+    expect(await handles(page)).toEqual(expected);
+    await expect.poll(() => page.url()).toMatch(/#\/18\/4\?p=1,1;2,3;4,3\.5;6,1;7,3$/);
+    expect(errors).toEqual([]);
     await page.context().close();
   });
 });
 
 describe("Evaluation, the deck's centrepiece", () => {
+  const spline: Spline = { degree: B.degree, knots: B.knots, points: B_VALUES.map((v) => [v]) };
+  const why = (page: Page) => on(page, ".caption").first().innerText();
+  const status = (page: Page) => on(page, ".eval-status").innerText();
+  /** What the last step says, from the kernel: t is ξᵢ, and f(t) = qᵢ = evaluate(t). */
+  const readOff = (t: number) => {
+    const run = evaluateByInsertion(spline, t);
+    const i = sub(run.index + 1);
+    return (
+      `t = ${formatFraction(t)} is now the Greville abscissa ξ${i}, so f(t) = q${i} = ${fixed(run.value[0]!)} ` +
+      `(evaluate gives ${fixed(evaluate(spline, t)[0]!)}).`
+    );
+  };
+
   it("inserts t until its multiplicity is D, then reads f(t) off the polygon, equal to evaluate", async () => {
     const { page, errors } = await open(url("Evaluation", "/5"));
-    expect(await on(page, ".caption").first().innerText()).toBe(
-      "t = 3 occurs nowhere in A = [0,0,0,1,2,2,4,4,4], so it takes D − 0 = 3 insertions.",
+    expect(await why(page)).toBe(
+      "t = 3 occurs nowhere in A = [0,0,0,1,2,2,4,4,4], " + "so it takes D − 0 = 3 insertions.",
     );
-    const status = await on(page, ".eval-status").innerText();
-    const m = /f\(t\) = q\S+ = (-?\d\.\d+) \(evaluate gives (-?\d\.\d+)\)/.exec(status)!;
-    expect(m[1]).toBe(m[2]);
+    expect(await status(page)).toBe(readOff(3));
+    // The three polygons before the last, fainter, and the value on the last one.
     expect(await on(page, ".history-polygon").count()).toBe(3);
+    expect(await on(page, "circle.value").count()).toBe(1);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -65,61 +188,220 @@ describe("Evaluation, the deck's centrepiece", () => {
     await marker.focus();
     for (let k = 0; k < 10; k++) await page.keyboard.press("Shift+ArrowLeft");
     await expect.poll(() => marker.getAttribute("aria-valuetext")).toBe("t = 0");
+    await expect.poll(() => page.url()).toMatch(/#\/19\/3\?t=0$/);
+    expect(await why(page)).toBe(
+      "t = 0 occurs 3 times in A = [0,0,0,1,2,2,4,4,4], so it takes D − 3 = 0 insertions: " +
+        "t is already a Greville abscissa.",
+    );
+    expect(await status(page)).toBe("No second insertion: t already occurs 3 times, which is D.");
     await page.goto(url("Evaluation", "/3?t=2"));
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
-    expect(await on(page, ".caption").first().innerText()).toBe(
-      "t = 2 occurs twice in A = [0,0,0,1,2,2,4,4,4], so it takes D − 2 = 1 insertion.",
-    );
-    expect(await on(page, ".eval-status").innerText()).toBe(
-      "No second insertion: t already occurs 3 times, which is D.",
-    );
+    expect(await why(page)).toBe("t = 2 occurs twice in A = [0,0,0,1,2,2,4,4,4], so it takes D − 2 = 1 insertion.");
+    expect(await status(page)).toBe("No second insertion: t already occurs 3 times, which is D.");
     await page.screenshot({ path: `${SHOTS}/evaluation-t-2.png` });
-    await page.goto(url("Evaluation", "/1?t=9"));
+    await page.context().close();
+  });
+
+  it("opens t from a link, and refuses a t outside the domain, keeping the t it shows", async () => {
+    const { page, errors } = await open(url("Evaluation", "/5?t=1/2"));
+    expect(await on(page, ".parameter-handle").getAttribute("aria-valuetext")).toBe("t = 1/2");
+    expect(await status(page)).toBe(readOff(0.5));
+    await page.evaluate(() => (location.hash = "#/19/1?t=9"));
     await expect
-      .poll(() => page.locator(".toast").innerText())
-      .toMatch(/must be a number from 0 to 4; the slide keeps t = 2\./);
-    await page.context().close();
-  });
-
-  it("makes de Casteljau's points on the Bezier knot vector (The Bezier Case)", async () => {
-    const { page } = await open(url("The Bezier Case", "/2"));
-    expect(await on(page, ".caption").first().innerText()).toMatch(
-      /^Insertion 2 made 2 new points; de Casteljau's level 2 has 2\. They differ by at most (0|\d\.\de-1[5-7])\.$/,
+      .poll(() => toast(page))
+      .toBe('The parameter t in this link ("9") must be a number from 0 to 4. The slide keeps what it showed.');
+    expect(await why(page)).toBe(
+      "t = 1/2 occurs nowhere in A = [0,0,0,1,2,2,4,4,4], so it takes D − 0 = 3 insertions.",
     );
+    await expect.poll(() => page.url()).toMatch(/#\/19\/1\?t=1\/2$/);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
+
+describe("The Bezier Case", () => {
+  const compare = (page: Page) => on(page, ".caption").first().innerText();
+  /** What the caption says after k insertions of t, from the kernel: insertion k against de Casteljau's level k. */
+  function caption(points: readonly XY[], t: number, k: number): string {
+    const run = evaluateByInsertion(bezierSpline(points), t);
+    const ins = run.steps[k - 1]!;
+    const made = ins.weights.filter((w) => w.left !== w.right).map((w) => ins.spline.points[w.index]!);
+    const level = deCasteljau(points, t).levels[k]!;
+    const gap = Math.max(...level.map((q, i) => Math.hypot(q[0]! - made[i]![0]!, q[1]! - made[i]![1]!)));
+    const s = made.length === 1 ? "" : "s";
+    const last = level.length === 1 ? ` The last is f(t) = (${fixed(run.value[0]!)}, ${fixed(run.value[1]!)}).` : "";
+    return (
+      `Insertion ${k} made ${made.length} new point${s}; de Casteljau's level ${k} has ${level.length}. ` +
+      `They are ${agreement(gap)}.${last}`
+    );
+  }
+
+  it("makes de Casteljau's points on the Bezier knot vector, level by level, as t moves", async () => {
+    const { page, errors } = await open(url("The Bezier Case", "/2"));
+    const points = await namedPoints(page, "control point");
+    expect(points).toHaveLength(4);
+    expect(await compare(page)).toBe(caption(points, 0.35, 2));
+    expect(await on(page, ".level").count()).toBe(2);
     await on(page, ".t-slider input").fill("0.8");
-    expect(await on(page, ".caption").first().innerText()).toMatch(/They differ by at most (0|\d\.\de-1[5-7])\./);
+    await expect.poll(() => compare(page)).toBe(caption(points, 0.8, 2));
+    expect(await on(page, ".t-slider output").innerText()).toBe("4/5");
+    await expect.poll(() => page.url()).toMatch(/#\/20\/2\?t=4\/5$/);
+    expect(errors).toEqual([]);
     await page.context().close();
   });
 
-  it("derives f(t) on [1, 2] from the insertion weights, which are the basis functions (A Simple general Case)", async () => {
-    const { page } = await open(url("A Simple general Case", "/4"));
+  it("follows a dragged point in both figures: the last insertion is the curve's point", async () => {
+    const { page } = await open(url("The Bezier Case", "/3"));
+    const before = await namedPoints(page, "control point");
+    await drag(page, '[aria-label^="control point 2 at"]', 0, 50, 40);
+    await expect.poll(() => linked(page).get("p")).not.toBeNull();
+    const after = readPoints(linked(page).get("p")!);
+    expect(after[1]![0]).toBeGreaterThan(before[1]![0]);
+    expect(after[1]![1]).toBeLessThan(before[1]![1]);
+    expect(await compare(page)).toBe(caption(after, 0.35, 3));
+    // The right figure draws the same polygon (it is only to look at: nothing there to focus).
+    const drawn = (n: number) =>
+      on(page, "svg.figure").nth(n).locator(".layer-polygon polyline").getAttribute("points");
+    expect(await drawn(0)).toMatch(/^[\d.]+,[\d.]+( [\d.]+,[\d.]+){3}$/);
+    expect(await drawn(1)).toBe(await drawn(0));
+    expect(await on(page, "svg.figure").nth(1).locator("[tabindex]").count()).toBe(0);
+    await page.context().close();
+  });
+
+  it("opens t and the points of a link, and refuses a t outside [0, 1], keeping what it shows", async () => {
+    const points = "0,0;2,4;6,4;8,0";
+    const { page, errors } = await open(url("The Bezier Case", `/3?t=1/2&p=${points}`));
+    expect(await compare(page)).toBe(caption(readPoints(points), 0.5, 3));
+    expect(await compare(page)).toMatch(/The last is f\(t\) = \(4\.000, 3\.000\)\.$/);
+    expect(await on(page, ".t-slider output").innerText()).toBe("1/2");
+    await page.evaluate((p) => (location.hash = `#/20/3?t=2&p=${p}`), points);
+    await expect
+      .poll(() => toast(page))
+      .toBe('The parameter t in this link ("2") must be a number from 0 to 1. The slide keeps what it showed.');
+    expect(await on(page, ".t-slider output").innerText()).toBe("1/2");
+    expect(await compare(page)).toBe(caption(readPoints(points), 0.5, 3));
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
+
+describe("A Simple general Case", () => {
+  const unit: Spline = {
+    degree: SMALL.degree,
+    knots: SMALL.knots,
+    points: [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => (i === j ? 1 : 0))),
+  };
+
+  it("derives f(t) on [1, 2] from the insertion weights, which are the basis functions", async () => {
+    const { page, errors } = await open(url("A Simple general Case", "/4"));
     const tex = await on(page, ".formulas annotation").allTextContents();
     expect(tex.slice(0, 3)).toEqual([
       "q_2 = \\left(1 - (\\tfrac{1}{2}t)\\right) p_1 + (\\tfrac{1}{2}t)\\, p_2",
       "q_3 = \\left(1 - (t - 1)\\right) p_2 + (t - 1)\\, p_3",
       "f(t) = \\left(1 - (t - 1)\\right) q_2 + (t - 1)\\, q_3",
     ]);
-    expect(await on(page, ".column-text .caption").last().innerText()).toMatch(
-      /differ by at most (0|\d\.\de-1[5-7])\. The printed coefficients sum to 0\.875 at t = 3\/2\./,
+    let gap = 0;
+    for (let i = 0; i <= 40; i++) {
+      const t = 1 + i / 40;
+      const b = basis(unit.knots, unit.degree, t);
+      evaluateByInsertion(unit, t).value.forEach((v, j) => (gap = Math.max(gap, Math.abs(v - b[j]!))));
+    }
+    expect(await on(page, ".column-text .caption").last().innerText()).toBe(
+      `At 41 values of t in [1, 2] the coefficients from insertion and the basis functions are ${agreement(gap)}. ` +
+        "The printed coefficients sum to 0.875 at t = 3/2.",
     );
-    expect(await on(page, ".printed-coefficient").count()).toBe(1);
+    expect(await on(page, ".printed-coefficient").isVisible()).toBe(true);
+    expect(await on(page, "path.basis").count()).toBe(3);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("shows the coefficients as dots with f(t) in p₁, p₂, p₃, then the basis functions and the erratum", async () => {
+    const { page } = await open(url("A Simple general Case", "/2"));
+    const seen = async () => ({
+      dots: await on(page, ".layer-coef circle").first().isVisible(),
+      lines: await on(page, "path.basis").first().isVisible(),
+      printed: await on(page, ".printed-coefficient").isVisible(),
+      correction: await on(page, ".correction").isVisible(),
+    });
+    expect(await seen()).toEqual({ dots: false, lines: false, printed: false, correction: false });
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(seen).toEqual({ dots: true, lines: false, printed: false, correction: true });
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(seen).toEqual({ dots: true, lines: true, printed: true, correction: true });
+    expect(await on(page, ".layer-coef circle").count()).toBe(3 * 21);
     await page.context().close();
   });
 });
 
 describe("Properties", () => {
+  const SAMPLES = Array.from({ length: 401 }, (_, i) => (4 * i) / 400);
+  const captionOf = (page: Page) => on(page, ".caption").first().innerText();
+  /** What the caption says at t, from the kernel's basis functions. */
+  function roles(t: number): string {
+    const w = basis(B.knots, B.degree, t);
+    const active = w.flatMap((v, i) => (v > 0 ? [i] : []));
+    return (
+      `At t = ${formatFraction(t)} the points p${active[0]! + 1} to p${active[active.length - 1]! + 1} play a role, ` +
+      `with weights ${active.map((i) => w[i]!.toFixed(3)).join(", ")} ` +
+      `(they sum to ${w.reduce((x, y) => x + y, 0).toFixed(3)}).`
+    );
+  }
+
   it("shades the hull of the D + 1 active points and shows that a moved point changes only its support", async () => {
-    const { page } = await open(url("Properties", "/2"));
-    expect(await on(page, ".caption").first().innerText()).toMatch(
-      /^At t = 13\/5 the points p4 to p7 play a role, with weights .* \(they sum to 1\.000\)\.$/,
-    );
+    const { page, errors } = await open(url("Properties", "/2"));
+    expect(await captionOf(page)).toBe(roles(2.6));
+    expect(await captionOf(page)).toMatch(/^At t = 13\/5 the points p4 to p7 play a role/);
     expect(await on(page, "polygon.hull").count()).toBe(1);
-    await drag(page, "circle.handle", 0, 30, 40);
-    expect(await on(page, ".caption").first().innerText()).toMatch(
-      /Moving p1 changed the curve for t in \[0, \S+\] \(at 401 samples\); its support is \[0, 1\]\./,
+    expect(await on(page, ".active-point").evaluateAll((els) => els.map((e) => e.getAttribute("aria-label")))).toEqual(
+      (await namedPoints(page, "p")).slice(3).map((q, i) => label(`p${i + 4}`, q)),
     );
+    const before = await namedPoints(page, "p");
+    await drag(page, '[aria-label^="p1 at"]', 0, 30, 40);
+    await expect.poll(() => linked(page).get("p")).not.toBeNull();
+    const after = readPoints(linked(page).get("p")!);
+    const spline = (p: readonly XY[]): Spline => ({ degree: B.degree, knots: B.knots, points: p });
+    const [a, b] = [evaluateMany(spline(before), SAMPLES), evaluateMany(spline(after), SAMPLES)];
+    const changed = SAMPLES.filter((_, i) => a[2 * i] !== b[2 * i] || a[2 * i + 1] !== b[2 * i + 1]);
+    const [lo, hi] = support(B.knots, B.degree, 0);
+    expect([lo, hi]).toEqual([0, 1]);
+    expect(await captionOf(page)).toBe(
+      `${roles(2.6)} Moving p1 changed the curve for t in [${formatFraction(changed[0]!)}, ` +
+        `${formatFraction(changed[changed.length - 1]!)}] (at 401 samples); its support is [0, 1].`,
+    );
+    expect(changed[changed.length - 1]!).toBeLessThanOrEqual(hi);
     expect(await on(page, ".moved-part").count()).toBe(1);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("opens t and the points of a link, and refuses a t outside the domain, keeping what it shows", async () => {
+    const points = "0.5,0.5;1,3;2.5,3.5;4,1;5,1;6,3.5;7.5,2";
+    const { page, errors } = await open(url("Properties", `/1?t=1&p=${points}`));
+    expect(await captionOf(page)).toBe(roles(1));
+    expect(await on(page, ".t-slider output").innerText()).toBe("1");
+    const expected = readPoints(points).map((q, i) => label(`p${i + 1}`, q));
+    const names = () =>
+      on(page, '[aria-roledescription="draggable point"]').evaluateAll((els) =>
+        els.map((e) => e.getAttribute("aria-label")),
+      );
+    expect(await names()).toEqual(expected);
+    // f(t) is drawn inside the shaded hull of the points that play a role.
+    const hull = (await on(page, "polygon.hull").getAttribute("points"))!
+      .split(" ")
+      .map((q) => q.split(",").map(Number) as [number, number]);
+    const dot = on(page, "circle.value");
+    const at: [number, number] = [Number(await dot.getAttribute("cx")), Number(await dot.getAttribute("cy"))];
+    expect(hull.length).toBeGreaterThanOrEqual(3);
+    expect(polygonContains(hull, at)).toBe(true);
+    await page.evaluate((p) => (location.hash = `#/22/1?t=5&p=${p}`), points);
+    await expect
+      .poll(() => toast(page))
+      .toBe('The parameter t in this link ("5") must be a number from 0 to 4. The slide keeps what it showed.');
+    expect(await captionOf(page)).toBe(roles(1));
+    expect(await names()).toEqual(expected);
+    expect(errors).toEqual([]);
     await page.context().close();
   });
 });

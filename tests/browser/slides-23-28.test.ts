@@ -1,73 +1,270 @@
+import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
+import { basis, checkKnots, decouple, support } from "../../src/kernel/index.js";
+import { formatFraction } from "../../src/figures/fraction.js";
+import { agreement, B, O, SMALL } from "../../src/lecture/index.js";
+import { checkPieces, splineFor } from "../../src/lecture/decoupling.js";
 import { on, onScreen, SLIDE, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 
-describe("Basis functions", () => {
-  it("draws the four basis functions of [0,0,1,2,2], and those of a typed knot vector summing to 1", async () => {
-    const four = await open(url("Basis Functions", "/4"));
-    expect(await on(four.page, "svg.figure").count()).toBe(4);
-    await four.page.context().close();
-    const { page, errors } = await open(url("Basis Functions: any knot vector", "/1"));
-    await on(page, ".knot-example", { hasText: "[0,0,1,2,2]" }).click();
-    expect(await on(page, "path.basis").count()).toBe(4);
-    const label = (await on(page, "svg.figure").getAttribute("aria-label"))!;
-    expect(label).toMatch(
-      /^The 4 basis functions of \[0, 0, 1, 2, 2\], degree 2; their sum differs from 1 by at most /,
-    );
-    expect(Number(/at most (\S+)\.$/.exec(label)![1])).toBeLessThan(1e-12);
-    await on(page, "path.basis").nth(1).dispatchEvent("mouseenter");
-    expect(await on(page, ".caption").last().innerText()).toBe("f₁ is positive on (0, 2) and zero elsewhere.");
-    await on(page, ".knot-text").fill("0 0 1 2");
-    expect(await on(page, ".knot-message").innerText()).toMatch(/^The last knot \(2\) occurs once/);
-    expect(await on(page, "path.basis").count()).toBe(4);
+/** What the kernel says is wrong with a knot vector, as the slides and links repeat it. */
+const refusal = (knots: number[], degree: number) =>
+  checkKnots(knots, degree)
+    .map((p) => p.message)
+    .join(" ");
+
+/** Follows a link inside the open page (as a reader pasting it would), without a reload. */
+const follow = (page: Page, hash: string) => page.evaluate((h) => (location.hash = h), hash);
+
+const figureLabel = (page: Page) => on(page, ".column-figure svg.figure").getAttribute("aria-label");
+
+describe("Basis Functions", () => {
+  it("shows f₀ to f₃ of [0,0,1,2,2] one per step, each named with its peak", async () => {
+    const { page, errors } = await open(url("Basis Functions"));
+    const panels = on(page, ".basis-grid svg.figure");
+    expect(await panels.count()).toBe(4);
+    const visible = () => on(page, ".basis-grid svg.figure:visible").count();
+    expect(await visible()).toBe(0);
+    for (let k = 1; k <= 4; k++) {
+      await page.keyboard.press("ArrowRight");
+      await expect.poll(visible).toBe(k);
+    }
+    for (let i = 0; i < 4; i++) {
+      const peak = Math.max(...Array.from({ length: 21 }, (_, s) => basis(SMALL.knots, SMALL.degree, s / 10)[i]!));
+      expect(await panels.nth(i).getAttribute("aria-label")).toBe(
+        `The basis function f${i} of [0,0,1,2,2]: the function of the control polygon with 1 in place ${i + 1}; ` +
+          `its peak is ${peak.toFixed(2)}.`,
+      );
+    }
     expect(errors).toEqual([]);
     await page.context().close();
   });
 });
 
-describe("Decoupling", () => {
-  it("inserts each knot up to multiplicity D, one insertion per step, until the polygon falls apart", async () => {
-    const { page, errors } = await open(url("Decoupling: the insertions", "/1"));
-    expect(await on(page, ".eval-status").innerText()).toBe(
-      "Insertion 1 of 3: 1 now occurs 2 times; 8 control points.",
+/** The sum of the basis functions of a knot vector against 1, at the 201 points the graph draws. */
+function sumAgreement(knots: readonly number[], degree: number): string {
+  const [a, b] = [knots[0]!, knots[knots.length - 1]!];
+  const ts = Array.from({ length: 201 }, (_, i) => (i === 200 ? b : a + ((b - a) * i) / 200));
+  const gap = Math.max(...ts.map((t) => Math.abs(basis(knots, degree, t).reduce((s, v) => s + v, 0) - 1)));
+  return agreement(gap);
+}
+
+const anyLabel = (knots: readonly number[], degree: number, n: number) =>
+  `The ${n} basis functions of [${knots.join(", ")}], degree ${degree}; at the 201 points drawn, their sum and 1 ` +
+  `are ${sumAgreement(knots, degree)}.`;
+
+describe("Basis Functions: any knot vector", () => {
+  it("draws the basis functions of a chosen knot vector, their support when pointed at, their sum", async () => {
+    const { page, errors } = await open(url("Basis Functions: any knot vector"));
+    expect(await figureLabel(page)).toBe(anyLabel(B.knots, B.degree, 7));
+    expect(await on(page, "path.basis").count()).toBe(7);
+    // The sum is a flat line (an empty box to the browser): its visibility says whether it is seen.
+    const sum = () => on(page, "path.basis-sum").evaluate((e) => getComputedStyle(e).visibility);
+    expect(await sum()).toBe("hidden");
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(sum).toBe("visible");
+    await on(page, ".knot-example", { hasText: "[0,0,1,2,2]" }).click();
+    await expect.poll(() => page.url()).toMatch(/#\/24\/1\?knots=0,0,1,2,2&degree=2$/);
+    expect(await on(page, "path.basis").count()).toBe(4);
+    expect(await figureLabel(page)).toBe(anyLabel(SMALL.knots, SMALL.degree, 4));
+    await on(page, "path.basis").nth(1).dispatchEvent("mouseenter");
+    const [lo, hi] = support(SMALL.knots, SMALL.degree, 1);
+    expect(await on(page, ".caption").last().innerText()).toBe(
+      `f₁ is positive on (${formatFraction(lo)}, ${formatFraction(hi)}) and zero elsewhere.`,
     );
-    await page.keyboard.press("ArrowRight");
-    await page.keyboard.press("ArrowRight");
-    expect(await on(page, ".eval-status").innerText()).toBe(
-      "Insertion 3 of 3: 2 now occurs 3 times; 10 control points.",
-    );
-    await page.keyboard.press("ArrowRight");
-    await page.keyboard.press("ArrowRight");
-    expect(await on(page, ".eval-status").innerText()).toBe(
-      "Every interior knot has multiplicity 3: the polygon falls apart into 3 Bézier polygons of 4 points each.",
-    );
-    expect(await on(page, "g.bezier-piece").count()).toBe(3);
-    await on(page, ".knot-example", { hasText: /^O$/ }).click();
-    expect(await on(page, "g.bezier-piece").count()).toBe(2);
-    await page.keyboard.press("Home");
+    await on(page, "path.basis").nth(1).dispatchEvent("mouseleave");
+    expect(await on(page, ".caption").last().innerText()).toBe("");
+    // A knot vector the kernel refuses: the message beside the field, the figure as it was.
+    await on(page, ".knot-text").fill("0 0 1 2");
+    await expect
+      .poll(() => on(page, ".knot-message").innerText())
+      .toBe(`${refusal([0, 0, 1, 2], 2)} The figures still show [0, 0, 1, 2, 2], degree 2.`);
+    expect(await on(page, "path.basis").count()).toBe(4);
+    expect(page.url()).toMatch(/\?knots=0,0,1,2,2&degree=2$/);
+    // The deck's Reset brings back the lecture's B.
+    await on(page, "button.slide-reset").click();
+    await expect.poll(() => figureLabel(page)).toBe(anyLabel(B.knots, B.degree, 7));
+    expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 2, 2, 4, 4, 4]");
+    await expect.poll(() => page.url()).toMatch(/#\/24\/1$/);
     expect(errors).toEqual([]);
     await page.context().close();
   });
 
-  it("pulls the pieces apart and checks each against de Casteljau", async () => {
-    const { page } = await open(url("Decoupling: the Bézier pieces", "/3"));
-    const detail = await on(page, ".caption").first().innerText();
-    expect(detail).toMatch(
-      /^Each piece, drawn by de Casteljau on its own 4 points, is the B-spline on its interval: they differ by at most (0|\d\.\de-1[4-7]) at 21 points per piece\.$/,
-    );
-    expect(await on(page, "path.piece-curve").count()).toBe(3);
-    await on(page, ".knot-text").fill("0 0 0 1 2 3 3 3");
-    expect(await on(page, "path.piece-curve").count()).toBe(3);
-    await on(page, ".knot-text").fill("0 0 0 1 1 1 1 2 2 2");
-    expect(await on(page, ".knot-message").innerText()).toMatch(/occurs 4 times/);
+  it("opens a knot vector from its link, and keeps it when a later link's knot vector is refused", async () => {
+    const { page, errors } = await open(url("Basis Functions: any knot vector", "/1?knots=0,0,0,1,1,1&degree=3"));
+    expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 1, 1]");
+    expect(await on(page, ".knot-degree").inputValue()).toBe("3");
+    expect(await figureLabel(page)).toBe(anyLabel([0, 0, 0, 1, 1, 1], 3, 4));
+    await follow(page, "#/24/1?knots=0,0,1&degree=3");
+    await expect
+      .poll(() => page.locator(".toast").innerText())
+      .toBe(`The knot vector in this link was refused: ${refusal([0, 0, 1], 3)} The slide keeps what it showed.`);
+    expect(await figureLabel(page)).toBe(anyLabel([0, 0, 0, 1, 1, 1], 3, 4));
+    expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 1, 1]");
+    await expect.poll(() => page.url()).toMatch(/#\/24\/1\?knots=0,0,0,1,1,1&degree=3$/);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
+
+const status = (page: Page) => on(page, ".eval-status").innerText();
+const detail = (page: Page) => on(page, ".column-text .caption").innerText();
+
+describe("Decoupling", () => {
+  it("says what must be inserted, for the lecture's B and for a knot vector from a link", async () => {
+    const { page, errors } = await open(url("Decoupling"));
+    expect(await status(page)).toBe("7 control points, degree 3.");
+    expect(await detail(page)).toBe("The knot vector [0, 0, 0, 1, 2, 2, 4, 4, 4].");
+    await page.keyboard.press("ArrowRight");
+    await expect
+      .poll(() => detail(page))
+      .toBe("Raise 1 (now 1 time) 2 more times, 2 (now 2 times) 1 more time: 3 insertions in all.");
+    expect(decouple(splineFor(B)).steps).toHaveLength(3);
+    await page.goto(url("Decoupling", "/1?knots=0,0,0,2,4,4,4&degree=3"));
+    await page.reload();
+    await page.waitForSelector("[data-ready=true]", { state: "attached" });
+    expect(await status(page)).toBe("5 control points, degree 3.");
+    expect(await detail(page)).toBe("Raise 2 (now 1 time) 2 more times: 2 insertions in all.");
+    expect(decouple(splineFor(O)).steps).toHaveLength(2);
+    await follow(page, "#/25/1?knots=0,0,0,2,4,4,4&degree=x");
+    await expect
+      .poll(() => page.locator(".toast").innerText())
+      .toBe(
+        'The knot vector in this link was refused: the degree "x" is not a number. The slide keeps what it showed.',
+      );
+    expect(await status(page)).toBe("5 control points, degree 3.");
+    expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 2, 4, 4, 4]");
+    expect(errors).toEqual([]);
     await page.context().close();
   });
 
-  it("links the Wrap-Up's items to where the deck goes further", async () => {
-    const { page } = await open(url("Wrap-Up"));
+  it("inserts each knot up to multiplicity D, one insertion per step, until the polygon falls apart", async () => {
+    const run = decouple(splineFor(B));
+    const D = B.degree;
+    const { page, errors } = await open(url("Decoupling: the insertions"));
+    expect(await status(page)).toBe("3 insertions to make: one per step.");
+    expect(await on(page, "circle.handle:visible").count()).toBe(7);
+    for (const [k, s] of run.steps.entries()) {
+      await page.keyboard.press("ArrowRight");
+      await expect
+        .poll(() => status(page))
+        .toBe(
+          `Insertion ${k + 1} of 3: ${s.t} now occurs ${s.multiplicityAfter} times; ` +
+            `${s.spline.points.length} control points.`,
+        );
+      expect(await detail(page)).toBe(`Knot vector now [${s.spline.knots.join(", ")}].`);
+      // The old polygon and the new one are drawn by the insertion, not as the polygon to move.
+      expect(await on(page, "circle.handle:visible").count()).toBe(0);
+    }
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => status(page)).toBe("Nothing remains: all 3 insertions are made.");
+    await page.keyboard.press("ArrowRight");
+    await expect
+      .poll(() => status(page))
+      .toBe(
+        "Every interior knot has multiplicity 3: the polygon falls apart into 3 Bézier polygons of " +
+          `${D + 1} points each.`,
+      );
+    expect(await on(page, "g.bezier-piece").count()).toBe(run.segments.length);
+    await on(page, ".knot-example", { hasText: /^O$/ }).click();
+    await expect.poll(() => page.url()).toMatch(/#\/26\/5\?knots=0,0,0,2,4,4,4&degree=3$/);
+    expect(await status(page)).toBe(
+      "Every interior knot has multiplicity 3: the polygon falls apart into 2 Bézier polygons of 4 points each.",
+    );
+    expect(await on(page, "g.bezier-piece").count()).toBe(decouple(splineFor(O)).segments.length);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("opens the insertions of a linked knot vector, and refuses a knot that occurs more than D times", async () => {
+    const run = decouple(splineFor(O));
+    const { page, errors } = await open(url("Decoupling: the insertions", "/2?knots=0,0,0,2,4,4,4&degree=3"));
+    expect(await status(page)).toBe(
+      `Insertion 2 of 2: 2 now occurs 3 times; ${run.steps[1]!.spline.points.length} control points.`,
+    );
+    expect(await detail(page)).toBe("Knot vector now [0, 0, 0, 2, 2, 2, 4, 4, 4].");
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => status(page)).toBe("No insertion 3: all 2 are made.");
+    await follow(page, "#/26/3?knots=0,0,0,1,1,1,1,2,2,2&degree=3");
+    await expect
+      .poll(() => page.locator(".toast").innerText())
+      .toBe(
+        `The knot vector in this link was refused: ${refusal([0, 0, 0, 1, 1, 1, 1, 2, 2, 2], 3)} ` +
+          "The slide keeps what it showed.",
+      );
+    expect(await status(page)).toBe("No insertion 3: all 2 are made.");
+    expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 2, 4, 4, 4]");
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("pulls the pieces apart and checks each against the B-spline, also for a typed knot vector", async () => {
+    const { page, errors } = await open(url("Decoupling: the Bézier pieces", "/1"));
+    const curveShown = () => on(page, "path.curve").first().isVisible();
+    expect(await status(page)).toBe("3 Bézier pieces of degree 3, on [0, 1], [1, 2], [2, 4].");
+    expect(await curveShown()).toBe(true);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(curveShown).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect
+      .poll(() => detail(page))
+      .toBe(
+        "Each piece, drawn by de Casteljau on its own 4 points, is the B-spline on its interval: at 21 points " +
+          `per piece the two are ${agreement(checkPieces(splineFor(B)))}.`,
+      );
+    expect(await on(page, "path.piece-curve[d]").count()).toBe(3);
+    const typed = [0, 0, 0, 1, 2, 3, 3, 3];
+    await on(page, ".knot-text").fill("0 0 0 1 2 3 3 3");
+    await expect.poll(() => page.url()).toMatch(/#\/27\/3\?knots=0,0,0,1,2,3,3,3&degree=3$/);
+    expect(await status(page)).toBe("3 Bézier pieces of degree 3, on [0, 1], [1, 2], [2, 3].");
+    expect(await detail(page)).toMatch(
+      new RegExp(`the two are ${agreement(checkPieces(splineFor({ knots: typed, degree: 3 })))}\\.$`),
+    );
+    await on(page, ".knot-text").fill("0 0 0 1 1 1 1 2 2 2");
+    await expect
+      .poll(() => on(page, ".knot-message").innerText())
+      .toBe(`${refusal([0, 0, 0, 1, 1, 1, 1, 2, 2, 2], 3)} The figures still show [0, 0, 0, 1, 2, 3, 3, 3], degree 3.`);
+    expect(await status(page)).toBe("3 Bézier pieces of degree 3, on [0, 1], [1, 2], [2, 3].");
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("opens the pieces of a linked knot vector, and keeps them when a later link is refused", async () => {
+    const { page, errors } = await open(url("Decoupling: the Bézier pieces", "/3?knots=0,0,0,1,1,1&degree=3"));
+    expect(await status(page)).toBe("1 Bézier piece of degree 3, on [0, 1].");
+    expect(await on(page, "path.piece-curve[d]").count()).toBe(1);
+    await follow(page, "#/27/3?knots=0,0,0,1,1,1&degree=0");
+    await expect
+      .poll(() => page.locator(".toast").innerText())
+      .toBe(
+        "The knot vector in this link was refused: The degree must be a whole number from 1 to 6; it is 0. " +
+          "The slide keeps what it showed.",
+      );
+    expect(await status(page)).toBe("1 Bézier piece of degree 3, on [0, 1].");
+    await expect.poll(() => page.url()).toMatch(/#\/27\/3\?knots=0,0,0,1,1,1&degree=3$/);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
+
+describe("Wrap-Up", () => {
+  it("links each item to the slide where the deck goes further", async () => {
+    const { page, errors } = await open(url("Wrap-Up"));
+    const targets = [
+      ["The Knot Insertion", "The Knot Insertion"],
+      ["Decoupling", "Decoupling: the insertions"],
+      ["Basis Functions", "Basis Functions"],
+      ["the next page", "Basis Functions: any knot vector"],
+    ] as const;
+    for (const [text, title] of targets) {
+      expect(await on(page, "a", { hasText: new RegExp(`^${text}$`) }).getAttribute("href")).toBe(`#/${SLIDE[title]}`);
+    }
     await on(page, "a", { hasText: "The Knot Insertion" }).click();
-    expect(await onScreen(page)).toMatchObject({ title: "The Knot Insertion", slide: SLIDE["The Knot Insertion"] });
+    await expect
+      .poll(() => onScreen(page))
+      .toEqual({ title: "The Knot Insertion", slide: SLIDE["The Knot Insertion"], step: 0 });
+    expect(errors).toEqual([]);
     await page.context().close();
   });
 });

@@ -80,10 +80,11 @@ describe("a points codec", () => {
     });
   });
   it("refuses a wrong count or a point that is not a pair, saying which", () => {
-    expect(read(p, "x=1,1;2,2;3,3;4,4")).toMatchObject({ ok: false, message: expect.stringContaining("at most 3") });
+    const four = read(p, "x=1,1;2,2;3,3;4,4");
+    expect(four?.ok === false && four.message).toMatch(/at most 3 are allowed/);
     expect(read(p, "x=1,1;2")).toEqual({
       ok: false,
-      message: 'The control points in this link ("1,1;2") has point 2 ("2"), which is not a pair of numbers x,y.',
+      message: 'The control points in this link ("1,1;2") cannot be read: point 2 ("2") is not a pair of numbers x,y.',
     });
   });
   it("refuses a list far too long before reading it", () => {
@@ -123,10 +124,7 @@ describe("a knot vector codec", () => {
   });
   it("refuses with the checker's words what breaks the lecture's rules", () => {
     const r = kv.decode(link("knots=0,0,0,1,2,2,3,4,4&degree=3"), "knots");
-    expect(r).toMatchObject({
-      ok: false,
-      message: expect.stringMatching(/^The knot vector in this link was refused: /),
-    });
+    expect(r?.ok === false && r.message).toMatch(/^The knot vector in this link was refused: /);
     expect(kv.decode(link("degree=1e9"), "knots")).toMatchObject({ ok: false });
     expect(kv.decode(link("knots=0,0,1,1&degree=1e9"), "knots")).toMatchObject({ ok: false });
   });

@@ -181,7 +181,7 @@ describe("transformations return new values and never mutate their input", () =>
 });
 
 describe("support", () => {
-  it("is [b_1, b_(D+1)-th padded knot] for the first basis function and refuses an index that does not exist", async () => {
+  it("is [b_1, b_(D+1)-th padded knot] for the first basis function; refuses an index not there", async () => {
     const { support } = await import("../../src/kernel/index.js");
     expect(support([0, 0, 0, 2, 4, 4, 4], 3, 0)).toEqual([0, 2]);
     expect(support([0, 0, 0, 2, 4, 4, 4], 3, 2)).toEqual([0, 4]);

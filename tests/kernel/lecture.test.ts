@@ -66,7 +66,7 @@ describe("the lecture's own numbers", () => {
     expect(greville(O, 3)).toHaveLength(O.length - 3 + 1);
   });
 
-  it("inserting 2 into O gives A, 4/3 = 1/2 * 2/3 + 1/2 * 2, q3 = (p2 + p3)/2 and q4 = (p3 + p4)/2 (Pictorially)", () => {
+  it("inserting 2 into O gives A, 4/3 = 1/2 * 2/3 + 1/2 * 2, q3 = (p2 + p3)/2, q4 = (p3 + p4)/2", () => {
     const p = [
       [1, 5],
       [2, -1],
@@ -119,7 +119,7 @@ describe("the lecture's own numbers", () => {
 });
 
 describe("the Small Example's pieces", () => {
-  it("writes a member of V([0,0,1,2,2]) as p1 = a0 + a1 t + a2 t^2 and p2 = b0 + b1 t + b2 t^2 meeting both relations", () => {
+  it("writes a member of V([0,0,1,2,2]) as p1 = a0 + a1 t + a2 t^2, p2 = b0 + b1 t + b2 t^2 meeting both", () => {
     const spline = { degree: 2, knots: small, points: [[1], [3], [-1], [2]] };
     const [p1, p2] = polynomialPieces(spline);
     const a = p1!.coefficients.map((c) => c[0]!);
