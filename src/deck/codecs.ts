@@ -121,8 +121,10 @@ export function number(o: NumberOptions): Codec<number> {
     format: (v) => writeNumber(v, digits),
     check(v) {
       if (typeof v !== "number" || !Number.isFinite(v)) return no("is not a number.");
-      const problem = inRange(v, o.min, o.max, o.whole === true) ?? o.refine?.(v) ?? null;
-      return problem === null ? ok(o.whole === true ? v : keep(v, digits)) : no(problem);
+      // The value kept is the one checked: a rounding may not carry it past a rule.
+      const kept = o.whole === true ? v : keep(v, digits);
+      const problem = inRange(kept, o.min, o.max, o.whole === true) ?? o.refine?.(kept) ?? null;
+      return problem === null ? ok(kept) : no(problem);
     },
   });
 }
@@ -202,15 +204,16 @@ export function numbers(o: ListOptions): Codec<readonly number[]> {
     format: (v) => v.map(write).join(","),
     check(v) {
       if (v.length < lo || v.length > hi) return no(`must have ${howMany} numbers; it has ${v.length}.`);
-      for (const x of v) {
-        if (!Number.isFinite(x)) return no("must hold numbers only.");
+      if (!v.every((x) => typeof x === "number" && Number.isFinite(x))) return no("must hold numbers only.");
+      // The values kept are the ones checked: a rounding may not carry one past a bound.
+      const kept = v.map((x) => (o.exact === true ? keep(x, digits) : round(x, digits)));
+      for (const x of kept) {
         const outside = o.open === true ? x <= min || x >= max : x < min || x > max;
         if (outside) {
           const range = `${o.open === true ? "strictly " : ""}between ${write(min)} and ${write(max)}`;
           return no(`must hold numbers ${range}; ${write(x)} is not.`);
         }
       }
-      const kept = v.map((x) => (o.exact === true ? keep(x, digits) : round(x, digits)));
       const problem = o.refine?.(kept) ?? null;
       return problem === null ? ok(kept) : no(problem);
     },

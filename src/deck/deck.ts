@@ -194,11 +194,16 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     if (moveTo(at, shape, slide, step) === null) return refuse(`This page shows slide ${options.only} only.`);
     chrome.closeDialogs();
     const changed = slide !== at.slide;
+    // The link is the state: what it leaves out is the slide's default. A link whose state is
+    // refused leaves what is on screen; only a first visit has nothing to leave, and shows the slide.
+    const problems = mount(slide - 1)
+      .view.restore(params)
+      .join(" ");
+    if (problems !== "" && shown && changed) return refuse(`${problems} Showing slide ${at.slide} instead.`);
+    if (problems === "") chrome.clearMessage();
+    else if (shown) chrome.message(`${problems} The slide keeps what it showed.`);
+    else chrome.message(`${problems} The slide shows the lecture's example instead.`);
     if (changed && shown) visited.push(at.slide);
-    // The link is the state: what it leaves out is the slide's default.
-    const problem = mount(slide - 1).view.restore(params);
-    if (problem !== null) chrome.message(problem);
-    else chrome.clearMessage();
     at = { slide, step };
     show(at, false);
     location_.write(hashOf(at), "replace");

@@ -5,6 +5,7 @@
  * it, refuses bad values with the codec's message, and calls render after every change.
  */
 import type { Codec } from "./codecs.js";
+import { columns, type ColumnRatio } from "./columns.js";
 
 export type Schema = Record<string, Codec<unknown>>;
 export type Values<S extends Schema> = { readonly [K in keyof S]: S[K] extends Codec<infer T> ? T : never };
@@ -42,6 +43,10 @@ export type Render<S extends Schema, N extends string> = (state: Values<S>, step
 export interface Scene<S extends Schema, N extends string> {
   /** The slide's body, below its title. */
   readonly root: HTMLElement;
+  /** The text column of a slide declared with `layout.columns` (asked of any other slide, it throws). */
+  readonly text: HTMLElement;
+  /** The figure column of a slide declared with `layout.columns` (asked of any other slide, it throws). */
+  readonly figure: HTMLElement;
   /** The step names, in order. */
   readonly steps: readonly N[];
   /** The state now. */
@@ -52,6 +57,11 @@ export interface Scene<S extends Schema, N extends string> {
    * the message of the first refusal, and nothing changes.
    */
   set: (patch: Partial<Values<S>>) => string | null;
+  /**
+   * set, and when the change is taken, replay: for a change the steps show again from the first
+   * (a new knot vector to count, a new t to construct).
+   */
+  setAndReplay: (patch: Partial<Values<S>>) => string | null;
   /** Say something to screen readers, once. */
   announce: (message: string) => void;
   /** A link to another slide of the deck by its title, at a step, with state parameters. */
@@ -68,7 +78,17 @@ export interface SlideDefinition<S extends Schema, N extends string> {
   steps: readonly N[];
   /** The slide's editable state; every key is kept in the slide's link. */
   state?: S;
+  /** How the body is laid out before build. */
+  layout?: Layout;
   build(scene: Scene<S, N>): Render<S, N>;
+}
+
+/** A slide's layout, declared: the engine makes it before the slide's build is called. */
+export interface Layout {
+  /** Two columns, text and figure (scene.text, scene.figure), with these widths. */
+  columns?: ColumnRatio;
+  /** Smaller type and tighter spacing, for a slide with much to say (the class dense on the body). */
+  dense?: boolean;
 }
 
 /** The engine's side of a slide: what the deck and the print call. */
@@ -97,8 +117,11 @@ export interface MountedSlide {
   show(step: number, animate: boolean): void;
   /** The state as link parameters; {} when it is the lecture's. */
   params(): Record<string, string>;
-  /** Takes the state from a link (what it leaves out is the default); a message for what it refuses. */
-  restore(params: URLSearchParams): string | null;
+  /**
+   * Takes the state from a link (what it leaves out is the default). If the link has a value that
+   * is refused, nothing changes, and the refusals are returned, each naming the value.
+   */
+  restore(params: URLSearchParams): string[];
   /** Back to the lecture's state. */
   reset(): void;
   /** The state is the lecture's. */
@@ -174,8 +197,21 @@ export function defineSlide<S extends Schema = Record<never, never>, const N ext
         for (const k of keys) if (!schema[k]!.equal(next[k], state[k])) pending.add(k);
         state = next;
       };
+      if (def.layout?.dense === true) root.classList.add("dense");
+      const ratio = def.layout?.columns;
+      const laid = ratio === undefined ? null : columns(root, ratio);
+      const column = (which: "text" | "figure") => {
+        if (laid === null) throw new Error(`The slide "${def.title}" declares no columns: it has no ${which} column.`);
+        return laid[which];
+      };
       const scene: Scene<S, N> = {
         root,
+        get text() {
+          return column("text");
+        },
+        get figure() {
+          return column("figure");
+        },
         steps: def.steps,
         state: () => state,
         set(patch) {
@@ -192,6 +228,11 @@ export function defineSlide<S extends Schema = Record<never, never>, const N ext
           draw("edit", false);
           env.stateChanged();
           return null;
+        },
+        setAndReplay(patch) {
+          const problem = scene.set(patch);
+          if (problem === null) env.replay();
+          return problem;
         },
         announce: (m) => env.announce(m),
         linkTo: (title, s, params) => env.linkTo(title, s, params),
@@ -219,9 +260,11 @@ export function defineSlide<S extends Schema = Record<never, never>, const N ext
             else if (decoded.ok) next[k] = decoded.value;
             else problems.push(decoded.message);
           }
+          // All or nothing: a link with any value refused leaves the state as it was.
+          if (problems.length > 0) return problems;
           apply(next as Values<S>);
           reload = true;
-          return problems.length === 0 ? null : `${problems.join(" ")} The slide keeps what it showed.`;
+          return [];
         },
         reset() {
           apply(initial());

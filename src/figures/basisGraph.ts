@@ -23,13 +23,14 @@ export interface BasisGraphDraw extends PieceStyle {
  * the kernel's `basis`; optionally their sum, which is 1 everywhere. With onFocus, each can be
  * pointed at or focused (Tab), and onFocus(i) is called, onFocus(null) when it is left.
  */
-export function basisGraph(
-  g: G,
-  o: BasisGraphOptions,
-): {
+export interface BasisGraph {
+  /** Draws them; returns the samples (ts) and the basis values at each. */
   draw(knots: readonly number[], degree: number, style?: BasisGraphDraw): { values: number[][]; ts: number[] };
+  /** Basis function i stands out (the others dim); null: none does. */
   highlight(i: number | null): void;
-} {
+}
+
+export function basisGraph(g: G, o: BasisGraphOptions): BasisGraph {
   const paths = g.append("g").attr("class", "basis-paths");
   // Basis functions that can be pointed at can be focused too: then the figure is a group of them.
   if (o.onFocus !== undefined) g.node()?.ownerSVGElement?.setAttribute("role", "group");

@@ -3,6 +3,7 @@ import { axes } from "./axes.js";
 import { vertically, type Constraint } from "./constrain.js";
 import { formatFraction } from "./fraction.js";
 import { frame, r2, type Frame } from "./frame.js";
+import { groups } from "./groups.js";
 import { sub } from "./knotAxis.js";
 import { piecewiseGraph } from "./piecewiseGraph.js";
 import type { PieceStyle } from "./pieceStyle.js";
@@ -117,27 +118,21 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
       ax.draw();
       const interior = new Set(breakpoints(spline.knots, spline.degree).map((b) => b.value));
       const lines = alphas.map((a, i) => ({ a, i, interior: interior.has(a) }));
-      f.layer("breaks")
-        .selectAll<SVGGElement, (typeof lines)[number]>("g.break")
-        .data(lines)
-        .join((enter) => {
-          const g = enter.append("g").attr("class", "break");
-          g.append("line").attr("class", "breakpoint-line");
-          g.append("text").attr("class", "break-label").attr("text-anchor", "middle");
-          return g;
-        })
-        .each((l, i, nodes) => {
-          const g = nodes[i]!;
-          const [y0, y1] = f.y.range() as [number, number];
-          g.querySelector("line")!.setAttribute("x1", String(r2(f.x(l.a))));
-          g.querySelector("line")!.setAttribute("x2", String(r2(f.x(l.a))));
-          g.querySelector("line")!.setAttribute("y1", String(y0));
-          g.querySelector("line")!.setAttribute("y2", String(y1));
-          const t = g.querySelector("text")!;
-          t.setAttribute("x", String(r2(f.x(l.a))));
-          t.setAttribute("y", String(y1 - 2));
-          t.textContent = `α${sub(l.i + 1)}`;
-        });
+      groups(f.layer("breaks"), "break", lines, (g) => {
+        g.append("line").attr("class", "breakpoint-line");
+        g.append("text").attr("class", "break-label").attr("text-anchor", "middle");
+      }).each((l, i, nodes) => {
+        const g = nodes[i]!;
+        const [y0, y1] = f.y.range() as [number, number];
+        g.querySelector("line")!.setAttribute("x1", String(r2(f.x(l.a))));
+        g.querySelector("line")!.setAttribute("x2", String(r2(f.x(l.a))));
+        g.querySelector("line")!.setAttribute("y1", String(y0));
+        g.querySelector("line")!.setAttribute("y2", String(y1));
+        const t = g.querySelector("text")!;
+        t.setAttribute("x", String(r2(f.x(l.a))));
+        t.setAttribute("y", String(y1 - 2));
+        t.textContent = `α${sub(l.i + 1)}`;
+      });
       graph.draw(spline, d.pieces);
       polygon?.draw(overGreville(spline), d.points);
     },

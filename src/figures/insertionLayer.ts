@@ -2,6 +2,7 @@ import type { ScaleLinear } from "d3-scale";
 import type { InsertionWeight } from "../kernel/index.js";
 import { formatFraction } from "./fraction.js";
 import { r2, type G } from "./frame.js";
+import { groups } from "./groups.js";
 import { tween } from "./motion.js";
 import type { XY } from "./xy.js";
 
@@ -54,16 +55,10 @@ export function insertionLayer(
         from: frame.before[w.left]!,
         mixed: w.left !== w.right,
       }));
-      const sel = points
-        .selectAll<SVGGElement, (typeof data)[number]>("g.q")
-        .data(data)
-        .join((enter) => {
-          const e = enter.append("g").attr("class", "q");
-          e.append("circle").attr("r", 6);
-          e.append("text").attr("class", "weight-label").attr("text-anchor", "middle");
-          return e;
-        })
-        .classed("mixed", (d) => d.mixed);
+      const sel = groups(points, "q", data, (e) => {
+        e.append("circle").attr("r", 6);
+        e.append("text").attr("class", "weight-label").attr("text-anchor", "middle");
+      }).classed("mixed", (d) => d.mixed);
       const circles = sel.select<SVGCircleElement>("circle");
       // Mixed points start where their left neighbour was and slide into place.
       if (ms > 0)

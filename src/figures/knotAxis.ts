@@ -3,6 +3,7 @@ import { breakpoints, greville, knotRuns } from "../kernel/index.js";
 import { formatFraction } from "./fraction.js";
 import { svgPoint } from "./drag.js";
 import { r2, type G } from "./frame.js";
+import { groups } from "./groups.js";
 
 export interface KnotAxisOptions {
   x: ScaleLinear<number, number>;
@@ -66,15 +67,16 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
         .attr("y", y - 40)
         .attr("height", 56);
       const defects = new Map(breakpoints(knots, degree).map((bp) => [bp.value, bp]));
-      const stack = stacks
-        .selectAll<SVGGElement, (typeof runs)[number]>("g.knot")
-        .data(runs, (r) => String(r.value))
-        .join((enter) => {
-          const e = enter.append("g").attr("class", "knot");
+      const stack = groups(
+        stacks,
+        "knot",
+        runs,
+        (e) => {
           e.append("text").attr("class", "knot-value");
           e.append("text").attr("class", "knot-defect");
-          return e;
-        })
+        },
+        (r) => String(r.value),
+      )
         .attr("transform", (r) => `translate(${r2(o.x(r.value))},${y})`)
         .attr("aria-label", (r) => `knot ${formatFraction(r.value)}, multiplicity ${r.multiplicity}`)
         .classed("end-knot", (_r, i) => show.ends === true && (i === 0 || i === runs.length - 1));
@@ -100,16 +102,10 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
           return o.defects === true && bp !== undefined ? `d=${bp.defect}, C${sup(bp.continuity)}` : "";
         });
       const xi = o.greville === true ? greville(knots, degree) : [];
-      const tri = marks
-        .selectAll<SVGGElement, number>("g.greville")
-        .data(xi)
-        .join((enter) => {
-          const e = enter.append("g").attr("class", "greville");
-          e.append("path").attr("d", "M0,0 L-5,9 L5,9 Z");
-          e.append("text").attr("y", 24).attr("text-anchor", "middle");
-          return e;
-        })
-        .attr("transform", (v) => `translate(${r2(o.x(v))},${y + 26})`);
+      const tri = groups(marks, "greville", xi, (e) => {
+        e.append("path").attr("d", "M0,0 L-5,9 L5,9 Z");
+        e.append("text").attr("y", 24).attr("text-anchor", "middle");
+      }).attr("transform", (v) => `translate(${r2(o.x(v))},${y + 26})`);
       tri.select("text").text((v, i) => `ξ${sub(i + 1)}=${formatFraction(v)}`);
     },
   };

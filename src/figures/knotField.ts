@@ -22,7 +22,6 @@ export interface KnotFieldOptions {
  * appears beside the field in plain words, and the figures keep the last valid knot vector.
  */
 export interface KnotField {
-  readonly element: HTMLElement;
   /**
    * Shows the state's knot vector. While the reader's typing is refused, the field keeps what was
    * typed (with its message) unless `replace`: a link or Reset set the state.
@@ -33,7 +32,8 @@ export interface KnotField {
 let fields = 0;
 const text = (v: KnotVector) => `[${v.knots.map((k) => writeNumber(k)).join(", ")}]`;
 
-export function knotField(o: KnotFieldOptions): KnotField {
+/** The field, appended to parent. */
+export function knotField(parent: HTMLElement, o: KnotFieldOptions): KnotField {
   const id = `knots-${++fields}`;
   const maxDegree = o.maxDegree ?? 6;
   const root = document.createElement("div");
@@ -94,9 +94,9 @@ export function knotField(o: KnotFieldOptions): KnotField {
     });
     examples.append(b);
   }
+  parent.append(root);
 
   return {
-    element: root,
     show(value, replace = false) {
       shown = value;
       if (replace) refuse(null);

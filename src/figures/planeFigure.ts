@@ -1,19 +1,20 @@
 import type { Spline } from "../kernel/index.js";
 import { constrainToBox, type Box, type Constraint } from "./constrain.js";
 import { curveLayer, type CurveLayer } from "./curve.js";
-import { frame, type Frame } from "./frame.js";
+import type { Frame } from "./frame.js";
+import { PLANE_BOX, planeFrame } from "./planeFrame.js";
 import { draggablePoints, pointLayer, type PointLayer, type PointStyle } from "./points.js";
 import { xys, type XY } from "./xy.js";
 
 /** The two layers every plane figure has (the slide's own go under, between or over them). */
 export type PlaneLayer = "curve" | "polygon";
 
-/** The box [0, 8] × [0, 4] of every plane figure. */
-export const PLANE_BOX: Box = { x: [0, 8], y: [0, 4] };
-
 interface PlaneFigureCommon {
   width?: number;
   height?: number;
+  /** The box the figure shows (default PLANE_BOX), and its margins in pixels (default 12 all round). */
+  box?: Box;
+  margin?: { top: number; right: number; bottom: number; left: number };
   /** Layers between the curve (below) and the polygon (on top). */
   layers?: readonly string[];
   /** Layers under the curve, and over the polygon. */
@@ -37,7 +38,7 @@ export interface DraggablePlaneFigureOptions extends PlaneFigureCommon {
   /** A point was dragged or moved with the keys to `to` (constrained). */
   onMove(i: number, to: XY): void;
   onEnd?(): void;
-  /** Where a point may go; default constrainToBox(PLANE_BOX). */
+  /** Where a point may go; default constrainToBox(box). */
   constrain?: Constraint;
 }
 
@@ -60,19 +61,17 @@ export interface PlaneFigure {
 }
 
 /**
- * The plane figure most slides share: the box [0, 8] × [0, 4], a curve drawn with evaluateMany,
- * and on top a control polygon whose points can be dragged or moved with the keys (or, readonly,
- * only looked at).
+ * The plane figure most slides share: the box [0, 8] × [0, 4] (or the one given), a curve drawn
+ * with evaluateMany, and on top a control polygon whose points can be dragged or moved with the
+ * keys (or, readonly, only looked at).
  */
 export function planeFigure(parent: HTMLElement, o: PlaneFigureOptions): PlaneFigure {
-  const f = frame(parent, {
+  const f = planeFrame(parent, {
     width: o.width ?? 620,
     height: o.height ?? 420,
-    x: [...PLANE_BOX.x],
-    y: [...PLANE_BOX.y],
-    label: "",
     layers: [...(o.under ?? []), "curve", ...(o.layers ?? []), "polygon", ...(o.over ?? [])],
-    margin: { top: 12, right: 12, bottom: 12, left: 12 },
+    ...(o.box === undefined ? {} : { box: o.box }),
+    ...(o.margin === undefined ? {} : { margin: o.margin }),
   });
   const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: o.samplesPerSpan ?? 60 });
   const name = o.name ?? ((i: number) => `p${i + 1}`);
@@ -89,7 +88,7 @@ export function planeFigure(parent: HTMLElement, o: PlaneFigureOptions): PlaneFi
       y: f.y,
       ...style,
       labelOf: style.labelOf!,
-      constrain: on.constrain ?? constrainToBox(PLANE_BOX),
+      constrain: on.constrain ?? constrainToBox(o.box ?? PLANE_BOX),
       onMove: (i, to) => on.onMove(i, to),
       ...(on.onEnd === undefined ? {} : { onEnd: () => on.onEnd!() }),
     });

@@ -1,17 +1,18 @@
 /** The model the three Decoupling slides share (pages 25 to 27): their knot vector, points and checks. Pure. */
-import { knotVector, type KnotVector } from "../deck/codecs.js";
+import type { KnotVector } from "../deck/codecs.js";
 import { xy, xys, type XY } from "../figures/xy.js";
 import { breakpoints, decouple, deCasteljau, evaluateMany, type Spline } from "../kernel/index.js";
-import { B, D_AS_PRINTED, EXAMPLES } from "./index.js";
+import { B, VALID_EXAMPLES } from "./index.js";
+import { knotState } from "./knotState.js";
 
 /** The lecture's B = [0,0,0,1,2,2,4,4,4]: two interior knots, one of them already twice. */
 export const DECOUPLE_DEFAULT: KnotVector = { knots: B.knots, degree: B.degree };
 
 /** The knot vector a Decoupling slide decouples, in its link as knots=...&degree=... */
-export const DECOUPLE_KNOTS = knotVector({ initial: DECOUPLE_DEFAULT });
+export const DECOUPLE_KNOTS = knotState(DECOUPLE_DEFAULT);
 
 /** The examples its field offers: the lecture's valid knot vectors. */
-export const DECOUPLE_EXAMPLES = EXAMPLES.filter((e) => e !== D_AS_PRINTED);
+export const DECOUPLE_EXAMPLES = VALID_EXAMPLES;
 
 /** Control points for a knot vector: spread along the figure, up and down. */
 export function pointsFor(n: number): XY[] {

@@ -5,3 +5,8 @@ export * from "./insertionTex.js";
 export * from "./defect.js";
 export { describeSpace } from "./describe.js";
 export { agreement } from "./agreement.js";
+export { controlValues } from "./controlValues.js";
+export { functionSpline } from "./functionSpline.js";
+export { knotState } from "./knotState.js";
+export { parameterState } from "./parameterState.js";
+export { planePoints } from "./planePoints.js";

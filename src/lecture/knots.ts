@@ -23,6 +23,8 @@ export const SMALL: NamedKnots = { name: "[0,0,1,2,2]", knots: [0, 0, 1, 2, 2], 
 
 /** The examples of page 8, in the lecture's order. */
 export const EXAMPLES: readonly NamedKnots[] = [S, O, A, B, D_AS_PRINTED];
+/** The examples that keep the lecture's rules (all but D as printed): those a knot field offers. */
+export const VALID_EXAMPLES: readonly NamedKnots[] = EXAMPLES.filter((e) => e !== D_AS_PRINTED);
 
 /**
  * The knots of `bigger` that `smaller` lacks (as a multiset, in the order of `bigger`), or null if

@@ -15,6 +15,11 @@ export const SMALL_VALUES: readonly number[] = [0.4, 2.4, 0.6, 1.8];
 
 /** Pages 4 and 5: degree 3 on [0, 3], defect 2 at 1 (C¹) and 1 at 2 (C²). */
 export const PIECEWISE_KNOTS: readonly number[] = [0, 0, 0, 1, 1, 2, 3, 3, 3];
+/** The knot vector of pages 4 and 5. */
+export const PIECEWISE: { readonly knots: readonly number[]; readonly degree: number } = {
+  knots: PIECEWISE_KNOTS,
+  degree: 3,
+};
 export const PIECEWISE_VALUES: readonly number[] = [0.6, 2.6, 1.2, 2.8, 0.4, 1.6, 2.4];
 
 /** The cubic Bézier polygon of Re-Cap and The de Casteljau procedure (pages 13, 14). */

@@ -1,17 +1,18 @@
 import { scaleLinear } from "d3-scale";
-import { flag, points } from "../deck/codecs.js";
+import { flag } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { constrainToBox } from "../figures/constrain.js";
+import { casteljauLevels } from "../figures/casteljauLevels.js";
 import { curveLayer } from "../figures/curve.js";
 import { svgPoint } from "../figures/drag.js";
 import { frame, r2 } from "../figures/frame.js";
 import { tween } from "../figures/motion.js";
-import { PLANE_BOX } from "../figures/planeFigure.js";
+import { PLANE_BOX, planeFrame } from "../figures/planeFrame.js";
 import { draggablePoints } from "../figures/points.js";
 import { xy, xys, type XY } from "../figures/xy.js";
 import { basis, deCasteljau, evaluateMany } from "../kernel/index.js";
-import { bezierSpline } from "../lecture/index.js";
-import { columns, para, toolbar } from "./layout.js";
+import { bezierSpline, planePoints } from "../lecture/index.js";
+import { block, para, paras, toolbar } from "./layout.js";
 
 /** A long curve with many convolutions: the lecture's picture, as control points. */
 const DEFAULT: readonly XY[] = [
@@ -69,42 +70,32 @@ export const anIssue = defineSlide({
     "Every point pulls on the whole curve",
   ],
   state: {
-    p: points({ what: "the control polygon", initial: DEFAULT, count: [MIN_POINTS, MAX_POINTS], box: PLANE_BOX }),
+    p: planePoints(DEFAULT, { count: [MIN_POINTS, MAX_POINTS] }),
     // The reader has moved a point, so the last step no longer shows the demonstration's move.
     moved: flag({ what: `the value of "moved"` }),
   },
-  build({ root, state, set }) {
-    const { text, figure } = columns(root, "figure");
-    para(text, "Suppose we are to model a long curve with many convolutions. How does the Bézier paradigm do?");
-    para(
-      text,
-      "Option 1: use as many control points as required to model the curve: one Bézier curve through all of them.",
-      "Option 1: one Bézier curve",
-    );
-    para(
-      text,
-      "Problem: as the number of control points increases, the time to evaluate, which is $O(n^2)$, increases " +
-        "as the square of this quantity. This can be very expensive.",
-      "The cost grows as the square",
-    );
-    const chartHolder = document.createElement("div");
-    chartHolder.className = "cost-chart-holder";
-    chartHolder.dataset.from = "The cost grows as the square";
-    text.append(chartHolder);
+  layout: { columns: "figure" },
+  build({ text, figure, state, set }) {
+    paras(text, [
+      "Suppose we are to model a long curve with many convolutions. How does the Bézier paradigm do?",
+      [
+        "Option 1: use as many control points as required to model the curve: one Bézier curve through all of them.",
+        "Option 1: one Bézier curve",
+      ],
+      [
+        "Problem: as the number of control points increases, the time to evaluate, which is $O(n^2)$, increases " +
+          "as the square of this quantity. This can be very expensive.",
+        "The cost grows as the square",
+      ],
+    ]);
+    const chartHolder = block(text, "div", { className: "cost-chart-holder", from: "The cost grows as the square" });
 
-    const f = frame(figure, {
-      width: 720,
-      height: 420,
-      x: [...PLANE_BOX.x],
-      y: [...PLANE_BOX.y],
-      label: "",
-      layers: ["ghost", "curve", "levels", "polygon"],
-      margin: { top: 12, right: 12, bottom: 12, left: 12 },
-    });
+    const f = planeFrame(figure, { width: 720, height: 420, layers: ["ghost", "curve", "levels", "polygon"] });
     f.svg.classed("draggable", true);
     const ghost = f.layer("ghost").append("path").attr("class", "ghost-curve");
     const curve = curveLayer(f.layer("curve"), { x: f.x, y: f.y, samplesPerSpan: SAMPLES, className: "bezier" });
     const levelsLayer = f.layer("levels");
+    const levelsOf = casteljauLevels(levelsLayer, { x: f.x, y: f.y, r: 2.5 });
     const chartFrame = frame(chartHolder, {
       width: 420,
       height: 150,
@@ -149,14 +140,9 @@ export const anIssue = defineSlide({
       ["Remove point", () => change(state().p.slice(0, -1)), "Remove the last control point"],
     ]);
     tools.classList.add("no-swipe");
-    const message = document.createElement("span");
-    message.className = "knot-message";
-    message.setAttribute("role", "status");
-    tools.append(message);
-    const cost = para(figure, "", "de Casteljau at one point");
-    cost.classList.add("caption");
-    const pull = para(figure, "", "Every point pulls on the whole curve");
-    pull.classList.add("caption");
+    const message = block(tools, "span", { className: "knot-message", role: "status" });
+    const cost = para(figure, "", { from: "de Casteljau at one point", className: "caption" });
+    const pull = para(figure, "", { from: "Every point pulls on the whole curve", className: "caption" });
 
     /** A new polygon from a button or a click: the demonstration's move shows on it again. */
     function change(next: readonly XY[]): void {
@@ -257,21 +243,7 @@ export const anIssue = defineSlide({
       // de Casteljau's levels at s = 1/2, from the kernel's construction.
       const casteljau = step.from("de Casteljau at one point");
       const levels = casteljau ? construction.levels.slice(1).map(xys) : [];
-      const lv = levelsLayer
-        .selectAll<SVGGElement, XY[]>("g.level")
-        .data(levels)
-        .join((enter) => {
-          const g = enter.append("g").attr("class", "level");
-          g.append("polyline");
-          return g;
-        });
-      lv.select("polyline").attr("points", (level) => level.map((q) => `${r2(f.x(q[0]))},${r2(f.y(q[1]))}`).join(" "));
-      lv.selectAll<SVGCircleElement, XY>("circle")
-        .data((level) => level)
-        .join("circle")
-        .attr("r", 2.5)
-        .attr("cx", (q) => r2(f.x(q[0])))
-        .attr("cy", (q) => r2(f.y(q[1])));
+      levelsOf.draw(levels);
       levelsLayer
         .selectAll<SVGCircleElement, XY>("circle.value")
         .data(casteljau ? [xy(construction.value)] : [])

@@ -1,15 +1,14 @@
-import { points } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { constrainToBox } from "../figures/constrain.js";
 import { curveLayer } from "../figures/curve.js";
-import { frame, r2 } from "../figures/frame.js";
+import { r2 } from "../figures/frame.js";
 import { pieceColour } from "../figures/palette.js";
-import { PLANE_BOX } from "../figures/planeFigure.js";
+import { PLANE_BOX, planeFrame } from "../figures/planeFrame.js";
 import { draggablePoints } from "../figures/points.js";
 import { xy, type XY } from "../figures/xy.js";
 import { derivativeAt } from "../kernel/index.js";
-import { bezierSpline } from "../lecture/index.js";
-import { columns, para, toolbar } from "./layout.js";
+import { bezierSpline, planePoints } from "../lecture/index.js";
+import { block, paras, toolbar } from "./layout.js";
 
 /** Three cubic Bezier pieces end to end: piece i has the points 3i..3i+3; p_1..p_4 are 0, 3, 6, 9. */
 const DEFAULT: readonly XY[] = [
@@ -62,49 +61,35 @@ export const option2 = defineSlide({
   pages: "3-4",
   steps: ["C⁰: shared end points", "The tangents at each junction", "C¹ needs collinear neighbours, in proportion"],
   state: {
-    p: points({ what: "the control polygon", initial: DEFAULT, box: PLANE_BOX }),
+    p: planePoints(DEFAULT),
   },
-  build({ root, state, set }) {
-    const { text, figure } = columns(root, "figure");
-    root.classList.add("dense");
-    para(text, "Option 2: several Bézier curves $C_1, C_2, C_3$ joined end to end at $p_1, \\ldots, p_4$.");
-    para(
-      text,
-      "A good option, except that continuity at the junction points poses some problems.",
-      "C⁰: shared end points",
-    );
-    para(
-      text,
-      "$C^0$-continuity is easy to impose: make the last control point of $C_1$ the first of $C_2$. Here they " +
-        "are one point, so dragging keeps $C^0$.",
-      "C⁰: shared end points",
-    );
-    para(
-      text,
-      "At a junction, the end tangent of one piece meets the start tangent of the next (drawn at a third of " +
-        "their length).",
-      "The tangents at each junction",
-    );
-    para(
-      text,
-      "$C^1$ needs them equal: the neighbours of the junction collinear with it, at equal distances. Drag one " +
-        "and watch it break.",
-      "C¹ needs collinear neighbours, in proportion",
-    );
-    const status = document.createElement("ul");
-    status.className = "junction-status";
-    status.dataset.from = "C¹ needs collinear neighbours, in proportion";
-    text.append(status);
-
-    const f = frame(figure, {
-      width: 720,
-      height: 420,
-      x: [...PLANE_BOX.x],
-      y: [...PLANE_BOX.y],
-      label: "",
-      layers: ["curves", "tangents", "polygon", "labels"],
-      margin: { top: 12, right: 12, bottom: 12, left: 12 },
+  layout: { columns: "figure", dense: true },
+  build({ text, figure, state, set }) {
+    paras(text, [
+      "Option 2: several Bézier curves $C_1, C_2, C_3$ joined end to end at $p_1, \\ldots, p_4$.",
+      ["A good option, except that continuity at the junction points poses some problems.", "C⁰: shared end points"],
+      [
+        "$C^0$-continuity is easy to impose: make the last control point of $C_1$ the first of $C_2$. Here they " +
+          "are one point, so dragging keeps $C^0$.",
+        "C⁰: shared end points",
+      ],
+      [
+        "At a junction, the end tangent of one piece meets the start tangent of the next (drawn at a third of " +
+          "their length).",
+        "The tangents at each junction",
+      ],
+      [
+        "$C^1$ needs them equal: the neighbours of the junction collinear with it, at equal distances. Drag one " +
+          "and watch it break.",
+        "C¹ needs collinear neighbours, in proportion",
+      ],
+    ]);
+    const status = block(text, "ul", {
+      className: "junction-status",
+      from: "C¹ needs collinear neighbours, in proportion",
     });
+
+    const f = planeFrame(figure, { width: 720, height: 420, layers: ["curves", "tangents", "polygon", "labels"] });
     const pieces = [0, 1, 2].map((i) =>
       curveLayer(f.layer("curves").append("g"), { x: f.x, y: f.y, samplesPerSpan: 64, className: `piece-${i}` }),
     );
@@ -127,10 +112,7 @@ export const option2 = defineSlide({
       ]),
     );
     tools.dataset.from = "C¹ needs collinear neighbours, in proportion";
-    const message = document.createElement("span");
-    message.className = "knot-message";
-    message.setAttribute("role", "status");
-    tools.append(message);
+    const message = block(tools, "span", { className: "knot-message", role: "status" });
 
     /** Mirrors the point before junction j through it, as the point after it: C¹ there. */
     function makeC1(j: number): void {

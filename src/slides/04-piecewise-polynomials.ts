@@ -1,11 +1,10 @@
-import { numbers } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { sub } from "../figures/knotAxis.js";
-import { breakpoints, distinctKnots, type Spline } from "../kernel/index.js";
-import { PIECEWISE_KNOTS, PIECEWISE_VALUES } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { breakpoints, distinctKnots } from "../kernel/index.js";
+import { PIECEWISE, PIECEWISE_VALUES, controlValues, functionSpline } from "../lecture/index.js";
+import { block, bullets, para } from "./layout.js";
 
 const Y: [number, number] = [-0.5, 3.5];
 
@@ -14,21 +13,15 @@ export const piecewisePolynomials = defineSlide({
   pages: "4",
   steps: ["The breakpoints", "One polynomial on each interval"],
   state: {
-    v: numbers({
-      what: "the control values",
-      initial: PIECEWISE_VALUES,
-      length: PIECEWISE_VALUES.length,
-      min: Y[0],
-      max: Y[1],
-    }),
+    v: controlValues(PIECEWISE_VALUES, Y),
   },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "even");
+  layout: { columns: "even" },
+  build({ text, figure, set }) {
     para(text, "Fix");
-    const list = document.createElement("ul");
-    text.append(list);
-    para(list, "a degree $D$,", "", "li");
-    para(list, "a sequence $\\alpha_1 < \\alpha_2 < \\ldots < \\alpha_k$ of real numbers.", "The breakpoints", "li");
+    bullets(text, [
+      "a degree $D$,",
+      ["a sequence $\\alpha_1 < \\alpha_2 < \\ldots < \\alpha_k$ of real numbers.", "The breakpoints"],
+    ]);
     para(
       text,
       "A function $f : [\\alpha_1, \\alpha_k] \\to \\mathbb{R}$ is a piece-wise polynomial for the above data " +
@@ -36,8 +29,7 @@ export const piecewisePolynomials = defineSlide({
         "$f(t) = p_i(t)$ whenever $t \\in [\\alpha_i, \\alpha_{i+1}]$.",
       "One polynomial on each interval",
     );
-    const caption = para(text, "", "One polynomial on each interval");
-    caption.classList.add("caption");
+    const caption = para(text, "", { from: "One polynomial on each interval", className: "caption" });
     const fig = functionFigure(figure, {
       width: 620,
       height: 380,
@@ -46,13 +38,10 @@ export const piecewisePolynomials = defineSlide({
         message.textContent = set({ v }) ?? "";
       },
     });
-    const message = document.createElement("div");
-    message.className = "state-message";
-    message.setAttribute("role", "status");
-    figure.append(message);
+    const message = block(figure, "div", { className: "state-message", role: "status" });
 
     return ({ v }, step) => {
-      const s: Spline = { degree: 3, knots: PIECEWISE_KNOTS, points: v.map((x) => [x]) };
+      const s = functionSpline(PIECEWISE, v);
       const pieces = step.from("One polynomial on each interval");
       fig.draw(s, { visible: { breaks: step.from("The breakpoints"), graph: pieces, polygon: pieces } });
       const alphas = distinctKnots(s.knots, s.degree);

@@ -1,15 +1,19 @@
-import { numbers } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { sup } from "../figures/knotAxis.js";
 import { pieceSamples } from "../figures/piecewiseGraph.js";
 import { breakpoints, distinctKnots, type Spline } from "../kernel/index.js";
-import { PIECEWISE_KNOTS, PIECEWISE_VALUES } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { PIECEWISE, PIECEWISE_VALUES, controlValues, functionSpline } from "../lecture/index.js";
+import { block, para, paras } from "./layout.js";
 
 const ORDERS = ["f", "f′", "f″"] as const;
 const Y: [number, number] = [-0.5, 3.5];
+/** The derivative panels under f: which derivative, how far its first y range goes, the step it appears at. */
+const PANELS = [
+  { order: 1, most: 12, from: "Its derivative f′" },
+  { order: 2, most: 60, from: "Its second derivative f″" },
+] as const;
 
 /** Left and right limits of f, f' and f'' at the breakpoint after `piece`, from the kernel's pieces. */
 function limitsAt(spline: Spline, piece: number): { order: number; left: number; right: number }[] {
@@ -29,29 +33,16 @@ export const piecewisePicture = defineSlide({
   pages: "5",
   steps: ["f", "Its derivative f′", "Its second derivative f″", "At α₂: C⁰ and C¹"],
   state: {
-    v: numbers({
-      what: "the control values",
-      initial: PIECEWISE_VALUES,
-      length: PIECEWISE_VALUES.length,
-      min: Y[0],
-      max: Y[1],
-    }),
+    v: controlValues(PIECEWISE_VALUES, Y),
   },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "figure");
-    root.classList.add("dense");
-    para(text, "Notice that $f$ appears to be $C^0$-continuous at $\\alpha_2$ and $C^1$-continuous at $\\alpha_2$.");
-    para(
-      text,
-      "The same $f$ as on the previous page, with its derivatives below it. Each piece keeps its colour.",
-      "f",
-    );
-    const table = document.createElement("table");
-    table.className = "limits";
-    table.dataset.from = "At α₂: C⁰ and C¹";
-    text.append(table);
-    const verdict = para(text, "", "At α₂: C⁰ and C¹");
-    verdict.classList.add("caption");
+  layout: { columns: "figure", dense: true },
+  build({ text, figure, set }) {
+    paras(text, [
+      "Notice that $f$ appears to be $C^0$-continuous at $\\alpha_2$ and $C^1$-continuous at $\\alpha_2$.",
+      ["The same $f$ as on the previous page, with its derivatives below it. Each piece keeps its colour.", "f"],
+    ]);
+    const table = block(text, "table", { className: "limits", from: "At α₂: C⁰ and C¹" });
+    const verdict = para(text, "", { from: "At α₂: C⁰ and C¹", className: "caption" });
     para(
       text,
       "Drag the control values of $f$: the values and slopes still meet at $\\alpha_2$, " +
@@ -60,13 +51,6 @@ export const piecewisePicture = defineSlide({
     );
 
     const margin = { top: 12, right: 16, bottom: 22, left: 40 };
-    /** Each derivative panel in a box of its own, shown from its step. */
-    const panelBox = (from: "Its derivative f′" | "Its second derivative f″") => {
-      const box = document.createElement("div");
-      box.dataset.from = from;
-      figure.append(box);
-      return box;
-    };
     const top = functionFigure(figure, {
       width: 700,
       height: 200,
@@ -76,35 +60,23 @@ export const piecewisePicture = defineSlide({
         message.textContent = set({ v }) ?? "";
       },
     });
-    const derivatives = [
-      functionFigure(panelBox("Its derivative f′"), {
+    // Each derivative panel in a box of its own, shown from its step (render scales it to what it shows).
+    const derivatives = PANELS.map(({ order, most, from }) =>
+      functionFigure(block(figure, "div", { from }), {
         width: 700,
         height: 150,
-        yDomain: [-12, 12],
+        yDomain: [-most, most],
         margin,
         polygon: false,
-        order: 1,
-        yLabel: "f′",
+        order,
+        yLabel: ORDERS[order],
         readonly: true,
       }),
-      functionFigure(panelBox("Its second derivative f″"), {
-        width: 700,
-        height: 150,
-        yDomain: [-60, 60],
-        margin,
-        polygon: false,
-        order: 2,
-        yLabel: "f″",
-        readonly: true,
-      }),
-    ];
-    const message = document.createElement("div");
-    message.className = "state-message";
-    message.setAttribute("role", "status");
-    figure.append(message);
+    );
+    const message = block(figure, "div", { className: "state-message", role: "status" });
 
     return ({ v }) => {
-      const s: Spline = { degree: 3, knots: PIECEWISE_KNOTS, points: v.map((x) => [x]) };
+      const s = functionSpline(PIECEWISE, v);
       // The derivative panels are scaled to what they show.
       derivatives.forEach((panel, i) => {
         const values = pieceSamples(s, i + 1, 24).flatMap((p) => p.values);

@@ -11,7 +11,7 @@ import { draggablePoints } from "../figures/points.js";
 import { overGreville } from "../figures/xy.js";
 import { polynomialPieces } from "../kernel/index.js";
 import { DEFECT_AT, DEFECT_DEGREE, DEFECT_OFFSETS, defectSpline } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { block, para, paras } from "./layout.js";
 
 const D = DEFECT_DEGREE;
 const X: [number, number] = [0, 2];
@@ -26,55 +26,43 @@ const freeOnly =
     free() && i > D ? vertically({ y: Y })(i, proposed, current) : (current[i] ?? proposed);
 
 let groups = 0;
+/** The step that defines the defect: the radio buttons, the table and the correction appear with it. */
+const DEFINED = "Defect d: derivatives 0 to D − d agree";
 
 export const defect = defineSlide({
   title: "Defect",
   pages: "6",
-  steps: [
-    "The question",
-    "The answer: D, and p₁ = p₂",
-    "Defect d: derivatives 0 to D − d agree",
-    "Drag p₂'s free coefficients",
-  ],
+  steps: ["The question", "The answer: D, and p₁ = p₂", DEFINED, "Drag p₂'s free coefficients"],
   state: {
     d: choice({ what: "the defect", initial: 1, options: [0, 1, 2, 3] }),
     free: numbers({ what: "the free coefficients", initial: DEFECT_OFFSETS, length: 3, min: -MOST, max: MOST }),
   },
-  build({ root, set, state }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
-    para(
-      text,
-      "Question: what is the maximum $k$ so that $p_1$ and $p_2$ are $C^k$-continuous at $\\alpha_2$?",
-      "The question",
-    );
-    para(
-      text,
-      "Answer: obviously the degree $D$, in which case $p_1$ and $p_2$ are identical. Indeed the $D+1$ relations " +
-        "$p_1(\\alpha_2) = p_2(\\alpha_2)$, $p_1'(\\alpha_2) = p_2'(\\alpha_2)$, …, " +
-        "$p_1^{(D)}(\\alpha_2) = p_2^{(D)}(\\alpha_2)$ force $p_1 = p_2$.",
-      "The answer: D, and p₁ = p₂",
-    );
-    para(
-      text,
-      "We say that $f = (p_1, \\ldots, p_{k-1})$ has a defect of (at most) $d$ at $\\alpha_2$ if " +
-        "$p_1^{(i)}(\\alpha_2) = p_2^{(i)}(\\alpha_2)$ for $i = 0, 1, \\ldots, D - d$.",
-      "Defect d: derivatives 0 to D − d agree",
-    );
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set, state }) {
+    paras(text, [
+      [
+        "Question: what is the maximum $k$ so that $p_1$ and $p_2$ are $C^k$-continuous at $\\alpha_2$?",
+        "The question",
+      ],
+      [
+        "Answer: obviously the degree $D$, in which case $p_1$ and $p_2$ are identical. Indeed the $D+1$ relations " +
+          "$p_1(\\alpha_2) = p_2(\\alpha_2)$, $p_1'(\\alpha_2) = p_2'(\\alpha_2)$, …, " +
+          "$p_1^{(D)}(\\alpha_2) = p_2^{(D)}(\\alpha_2)$ force $p_1 = p_2$.",
+        "The answer: D, and p₁ = p₂",
+      ],
+      [
+        "We say that $f = (p_1, \\ldots, p_{k-1})$ has a defect of (at most) $d$ at $\\alpha_2$ if " +
+          "$p_1^{(i)}(\\alpha_2) = p_2^{(i)}(\\alpha_2)$ for $i = 0, 1, \\ldots, D - d$.",
+        DEFINED,
+      ],
+    ]);
     const group = ++groups;
-    const controls = document.createElement("div");
-    controls.className = "defect-controls";
-    controls.dataset.from = "Defect d: derivatives 0 to D − d agree";
-    controls.setAttribute("role", "radiogroup");
+    const controls = block(text, "div", { className: "defect-controls", from: DEFINED, role: "radiogroup" });
     controls.setAttribute("aria-labelledby", `defect-label-${group}`);
     const caption = document.createElement("span");
     caption.id = `defect-label-${group}`;
     caption.textContent = "defect d at α₂ =";
     controls.append(caption);
-    const message = document.createElement("div");
-    message.className = "state-message";
-    message.dataset.from = "Defect d: derivatives 0 to D − d agree";
-    message.setAttribute("role", "status");
     const radios = ([0, 1, 2, 3] as const).map((d) => {
       const label = document.createElement("label");
       const radio = document.createElement("input");
@@ -88,18 +76,15 @@ export const defect = defineSlide({
       controls.append(" ", label);
       return { d, radio };
     });
-    text.append(controls, message);
-    const table = document.createElement("table");
-    table.className = "limits";
-    table.dataset.from = "Defect d: derivatives 0 to D − d agree";
-    text.append(table);
+    const message = block(text, "div", { className: "state-message", from: DEFINED, role: "status" });
+    const table = block(text, "table", { className: "limits", from: DEFINED });
     para(
       text,
       "Corrected: the lecture writes the defect “at $\\alpha_1$” and the last relation as " +
         "$P_1^D(\\alpha_1) = p_2^D(\\alpha_2)$; both are at $\\alpha_2$: " +
         "$p_1^{(D)}(\\alpha_2) = p_2^{(D)}(\\alpha_2)$.",
-      "Defect d: derivatives 0 to D − d agree",
-    ).classList.add("correction");
+      { from: DEFINED, className: "correction" },
+    );
 
     const f = frame(figure, {
       width: 620,

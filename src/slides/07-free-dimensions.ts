@@ -1,65 +1,42 @@
-import { knotVector } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { r2 } from "../figures/frame.js";
+import { groups } from "../figures/groups.js";
+import { knotFrame } from "../figures/knotFrame.js";
 import { knotAxis, sub } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
 import { tween } from "../figures/motion.js";
 import { pieceColour } from "../figures/palette.js";
 import { countDimension, dimension } from "../kernel/index.js";
-import { B, EXAMPLES } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { B, VALID_EXAMPLES, knotState } from "../lecture/index.js";
+import { block, para, paras } from "./layout.js";
 
 export const freeDimensions = defineSlide({
   title: "Free Dimensions",
   pages: "7",
   steps: ["p₁ is free: D + 1 coefficients", "Each further piece brings its defect", "The count"],
-  state: {
-    knots: knotVector({ initial: { knots: B.knots, degree: B.degree } }),
-  },
-  build({ root, set, linkTo, replay }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
-    para(
-      text,
+  state: { knots: knotState(B) },
+  layout: { columns: "even", dense: true },
+  build({ text, figure, setAndReplay, linkTo }) {
+    paras(text, [
       "Thus if $p_1$ is known and the defect at $\\alpha_2$ is $d_2$, then exactly $d_2$ more conditions are " +
         "needed to define $p_2$ completely.",
-    );
-    para(
-      text,
       "Carrying on like this, we see that, roughly speaking, the degrees of freedom of a piece-wise polynomial " +
         "function $f$ are",
-    );
-    para(text, "$D + 1 + d_2 + d_3 + \\ldots + d_{k-1}$", "", "div").classList.add("display-math");
-    const sum = para(text, "", "The count");
-    sum.classList.add("count-sum");
-    const link = document.createElement("p");
-    link.className = "caption";
-    link.innerHTML =
+    ]);
+    para(text, "$D + 1 + d_2 + d_3 + \\ldots + d_{k-1}$", { tag: "div", className: "display-math" });
+    const sum = para(text, "", { from: "The count", className: "count-sum" });
+    block(text, "p", { className: "caption" }).innerHTML =
       "The data D, α and dᵢ are written as one knot vector: see " +
       `<a href="${linkTo("Knot Vector")}">Knot Vector</a>. ` +
       "Change it below and the count replays.";
-    text.append(link);
 
-    const field = knotField({
-      examples: EXAMPLES.filter((e) => e.name !== "D (as printed)"),
+    const field = knotField(figure, {
+      examples: VALID_EXAMPLES,
       label: "Knot vector",
-      input(value) {
-        const problem = set({ knots: value });
-        if (problem === null) replay();
-        return problem;
-      },
+      input: (knots) => setAndReplay({ knots }),
     });
-    figure.append(field.element);
-    const f = frame(figure, {
-      width: 620,
-      height: 330,
-      x: [0, 4],
-      y: [0, 1],
-      label: "",
-      layers: ["axis", "boxes"],
-      margin: { top: 10, right: 30, bottom: 10, left: 30 },
-    });
+    const f = knotFrame(figure, { height: 330, layers: ["axis", "boxes"] });
     const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: 70, defects: true });
 
     return ({ knots: value }, step, how) => {
@@ -80,19 +57,12 @@ export const freeDimensions = defineSlide({
         total: count.running[i]!,
         shown: step.from("Each further piece brings its defect") || (first && i === 0),
       }));
-      const g = f
-        .layer("boxes")
-        .selectAll<SVGGElement, (typeof boxes)[number]>("g.piece-box")
-        .data(boxes)
-        .join((enter) => {
-          const e = enter.append("g").attr("class", "piece-box");
-          e.append("rect");
-          e.append("text").attr("class", "brings");
-          e.append("text").attr("class", "why");
-          e.append("text").attr("class", "total");
-          return e;
-        })
-        .classed("shown", (b) => b.shown);
+      const g = groups(f.layer("boxes"), "piece-box", boxes, (e) => {
+        e.append("rect");
+        e.append("text").attr("class", "brings");
+        e.append("text").attr("class", "why");
+        e.append("text").attr("class", "total");
+      }).classed("shown", (b) => b.shown);
       // The pieces arrive one after another when the step is played; at once otherwise.
       tween(g, how.ms, { opacity: (b) => (b.shown ? 1 : 0) }, (b) => b.i * 450);
       g.select("rect")

@@ -1,13 +1,12 @@
-import { knotVector as knotVectorCodec } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame } from "../figures/frame.js";
+import { knotFrame } from "../figures/knotFrame.js";
 import { knotAxis } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
 import { tex } from "../figures/math.js";
 import { breakpoints, checkKnots, dimension, knotRuns } from "../kernel/index.js";
-import { EXAMPLES, O } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { EXAMPLES, O, knotState } from "../lecture/index.js";
+import { block, bullets, para } from "./layout.js";
 
 /** The pixel height of the knot axis line; the stacks of dots rise above it, 12 pixels a dot. */
 const BASE = 92;
@@ -21,27 +20,25 @@ export const knotVector = defineSlide({
     "Breakpoints and their defects",
     "The lecture's examples",
   ],
-  state: {
-    knots: knotVectorCodec({ initial: { knots: O.knots, degree: O.degree } }),
-  },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  state: { knots: knotState(O) },
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set }) {
     para(
       text,
       "The data $D$, $(\\alpha_1, \\ldots, \\alpha_k)$ and the prescribed maximum defects $d_2, \\ldots, d_{k-1}$ " +
         "are succinctly expressed as a knot vector $\\bar\\beta = [\\beta_1 \\le \\beta_2 \\le \\ldots \\le " +
         "\\beta_m]$ such that:",
     );
-    const rules = document.createElement("ul");
-    rules.className = "rules";
-    text.append(rules);
-    para(rules, "No entry occurs more than $D$ times.", "No entry more than D times", "li");
-    para(
-      rules,
-      "$\\beta_1 = \\beta_2 = \\ldots = \\beta_D$ and $\\beta_{m-D+1} = \\ldots = \\beta_m$.",
-      "The ends: D times each",
-      "li",
+    bullets(
+      text,
+      [
+        ["No entry occurs more than $D$ times.", "No entry more than D times"],
+        [
+          "$\\beta_1 = \\beta_2 = \\ldots = \\beta_D$ and $\\beta_{m-D+1} = \\ldots = \\beta_m$.",
+          "The ends: D times each",
+        ],
+      ],
+      { className: "rules" },
     );
     para(
       text,
@@ -50,36 +47,20 @@ export const knotVector = defineSlide({
         "meet $C^{D-d}$.",
       "Breakpoints and their defects",
     );
-    const table = document.createElement("table");
-    table.className = "examples-table";
-    table.dataset.from = "The lecture's examples";
-    text.append(table);
+    const table = block(text, "table", { className: "examples-table", from: "The lecture's examples" });
     para(
       text,
       "Correction: the lecture prints D = [0,0,0,1,2,2,3,4,4] as “degree 3 and length 10”. It has 9 entries, " +
         "and its last knot occurs only twice, so it breaks the second rule; the checker refuses it.",
-      "The lecture's examples",
-    ).classList.add("correction");
+      { from: "The lecture's examples", className: "correction" },
+    );
 
-    const field = knotField({ examples: EXAMPLES, input: (knots) => set({ knots }) });
-    figure.append(field.element);
-    const axisHolder = document.createElement("div");
-    figure.append(axisHolder);
-    const f = frame(axisHolder, {
-      width: 620,
-      height: 150,
-      x: [0, 4],
-      y: [0, 1],
-      label: "",
-      layers: ["rule", "axis"],
-      margin: { top: 10, right: 30, bottom: 10, left: 30 },
-    });
+    const field = knotField(figure, { examples: EXAMPLES, input: (knots) => set({ knots }) });
+    const f = knotFrame(block(figure, "div"), { height: 150, layers: ["rule", "axis"] });
     const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: BASE, defects: true });
     const ruleLine = f.layer("rule").append("line").attr("class", "rule-line");
     const ruleLabel = f.layer("rule").append("text").attr("class", "rule-label");
-    const meaning = document.createElement("dl");
-    meaning.className = "meaning";
-    figure.append(meaning);
+    const meaning = block(figure, "dl", { className: "meaning" });
 
     // The lecture's examples and the checker's verdict on each: the same at every step and state.
     const rows = EXAMPLES.map((ex) => {

@@ -1,10 +1,9 @@
-import { numbers } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { tex } from "../figures/math.js";
-import { countDimension, polynomialPieces, type Relation, type Spline } from "../kernel/index.js";
-import { SMALL, SMALL_VALUES } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { countDimension, polynomialPieces, type Relation } from "../kernel/index.js";
+import { SMALL, SMALL_VALUES, controlValues, functionSpline } from "../lecture/index.js";
+import { block, para, paras } from "./layout.js";
 
 /** How far the control values go, up and down: the figure's y range. */
 const RANGE: [number, number] = [-0.5, 3];
@@ -29,54 +28,36 @@ export const smallExample = defineSlide({
     "dim V = 6 − 2 = 4",
   ],
   state: {
-    v: numbers({
-      what: "the control values",
-      initial: SMALL_VALUES,
-      length: SMALL_VALUES.length,
-      min: RANGE[0],
-      max: RANGE[1],
-    }),
+    v: controlValues(SMALL_VALUES, RANGE),
   },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set }) {
     const count = countDimension(SMALL.knots, SMALL.degree);
     const junction = count.junctions[0]!;
     const [value, slope] = [junction.relations[0]!, junction.relations[1]!];
-    para(
-      text,
+    paras(text, [
       "Let's look at $[0\\,0\\,1\\,2\\,2]$. $V([0\\,0\\,1\\,2\\,2])$ will denote the space of all piece-wise " +
         "polynomial functions of degree 2 on $[0, 2]$ with defect 1 at 1.",
-    );
-    para(
-      text,
-      "Thus $V$ consists of two degree-2 polynomials $p_1 = a_0 + a_1 t + a_2 t^2$ and " +
-        `$p_2 = b_0 + b_1 t + b_2 t^2$: ${count.unknowns} variables.`,
-      "Six unknowns",
-    );
-    const rel = document.createElement("ol");
-    rel.className = "relations";
+      [
+        "Thus $V$ consists of two degree-2 polynomials $p_1 = a_0 + a_1 t + a_2 t^2$ and " +
+          `$p_2 = b_0 + b_1 t + b_2 t^2$: ${count.unknowns} variables.`,
+        "Six unknowns",
+      ],
+    ]);
+    const rel = block(text, "ol", { className: "relations" });
     rel.setAttribute("type", "i");
-    text.append(rel);
-    const li1 = document.createElement("li");
-    li1.dataset.from = "Relation (i): the slopes agree at 1";
-    li1.innerHTML = `${tex("p_1'(1) = p_2'(1)")}, that is ${tex(relationTex(slope))}`;
-    const li2 = document.createElement("li");
-    li2.dataset.from = "Relation (ii): the values agree at 1";
-    li2.innerHTML = `${tex("p_1(1) = p_2(1)")}, that is ${tex(relationTex(value))}`;
-    rel.append(li1, li2);
+    block(rel, "li", { from: "Relation (i): the slopes agree at 1" }).innerHTML =
+      `${tex("p_1'(1) = p_2'(1)")}, that is ${tex(relationTex(slope))}`;
+    block(rel, "li", { from: "Relation (ii): the values agree at 1" }).innerHTML =
+      `${tex("p_1(1) = p_2(1)")}, that is ${tex(relationTex(value))}`;
     para(
       text,
       `So there are ${count.unknowns} variables and ${count.relations} relations between them: the dimension ` +
         `of $V$ is ${count.unknowns} − ${count.relations} = ${count.dimension}.`,
-      "dim V = 6 − 2 = 4",
-    ).classList.add("count-sum");
-    const live = para(text, "", "Six unknowns");
-    live.classList.add("caption");
+      { from: "dim V = 6 − 2 = 4", className: "count-sum" },
+    );
+    const live = para(text, "", { from: "Six unknowns", className: "caption" });
 
-    const message = document.createElement("p");
-    message.className = "knot-message";
-    message.setAttribute("role", "status");
     const fig = functionFigure(figure, {
       width: 620,
       height: 380,
@@ -89,11 +70,12 @@ export const smallExample = defineSlide({
       figure,
       `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics stay ` +
         "joined, with equal slope, at 1.",
-    ).classList.add("caption");
-    figure.append(message);
+      { className: "caption" },
+    );
+    const message = block(figure, "p", { className: "knot-message", role: "status" });
 
     return ({ v }) => {
-      const s: Spline = { degree: SMALL.degree, knots: SMALL.knots, points: v.map((x) => [x]) };
+      const s = functionSpline(SMALL, v);
       fig.draw(s);
       const [p1, p2] = polynomialPieces(s);
       const a = p1!.coefficients.map((c) => c[0]!);

@@ -6,10 +6,10 @@ import { functionFigure } from "../figures/functionFigure.js";
 import { insertField } from "../figures/insertField.js";
 import { knotAxis } from "../figures/knotAxis.js";
 import { checkInsertion, dimension, evaluateMany, insertKnot, type Spline } from "../kernel/index.js";
-import { A, B, O, O_VALUES, addedKnots, agreement } from "../lecture/index.js";
-import { columns, para, toolbar } from "./layout.js";
+import { A, B, O, O_VALUES, addedKnots, agreement, functionSpline } from "../lecture/index.js";
+import { block, para, paras, toolbar } from "./layout.js";
 
-const base: Spline = { degree: O.degree, knots: O.knots, points: O_VALUES.map((v) => [v]) };
+const base = functionSpline(O, O_VALUES);
 const [low, high] = [O.knots[0]!, O.knots[O.knots.length - 1]!];
 /** The lecture's chain: O, then A = O + 2, then B = A + 1. */
 const LECTURE = [...addedKnots(O.knots, A.knots)!, ...addedKnots(A.knots, B.knots)!];
@@ -58,31 +58,27 @@ export const largerExample = defineSlide({
       refine: chainProblem,
     }),
   },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set }) {
     para(
       text,
       "Start from $V(O)$, $O = [0,0,0,2,4,4,4]$, and a function in it. Insert knots one at a time; click the " +
         "knot axis to insert one where you like.",
     );
-    const table = document.createElement("table");
-    table.className = "insert-table";
-    text.append(table);
-    const yours = para(text, "");
-    yours.classList.add("caption");
-    para(
-      text,
-      "Each insertion adds exactly one control point, and the function stays the same: the same function, now " +
-        "written in a space with one more dimension.",
-      "Insert 2: O becomes A",
-    );
-    para(
-      text,
-      "Thus by an insertion of a knot, the dimension increases by exactly 1. It is easy to show now that " +
-        "$\\dim V(A) = \\mathrm{length}(A) - D + 1$.",
-      "dim V = length − D + 1",
-    );
+    const table = block(text, "table", { className: "insert-table" });
+    const yours = para(text, "", { className: "caption" });
+    paras(text, [
+      [
+        "Each insertion adds exactly one control point, and the function stays the same: the same function, now " +
+          "written in a space with one more dimension.",
+        "Insert 2: O becomes A",
+      ],
+      [
+        "Thus by an insertion of a knot, the dimension increases by exactly 1. It is easy to show now that " +
+          "$\\dim V(A) = \\mathrm{length}(A) - D + 1$.",
+        "dim V = length − D + 1",
+      ],
+    ]);
 
     const fig = functionFigure(figure, {
       width: 620,
@@ -101,9 +97,6 @@ export const largerExample = defineSlide({
       layers: ["axis"],
       margin: { top: 8, right: 16, bottom: 8, left: 40 },
     });
-    const message = document.createElement("p");
-    message.className = "knot-message";
-    message.setAttribute("role", "status");
     /** The knots inserted into O that the table shows now: the lecture's up to this step, or the reader's. */
     let shown: readonly number[] = [];
     /** Inserts t after the knots shown: the reader's chain starts from what is on screen. */
@@ -128,7 +121,7 @@ export const largerExample = defineSlide({
       message.textContent = "";
       return insert(t);
     });
-    figure.append(message);
+    const message = block(figure, "p", { className: "knot-message", role: "status" });
     const samples = Array.from({ length: 161 }, (_, i) => low + ((high - low) * i) / 160);
     const before = evaluateMany(base, samples);
 

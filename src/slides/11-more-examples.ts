@@ -1,12 +1,11 @@
-import { knotVector } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { frame } from "../figures/frame.js";
 import { knotAxis } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
 import { dimension } from "../kernel/index.js";
-import { A, B, O, S, addedKnots, describeSpace, type NamedKnots } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { A, B, O, S, addedKnots, describeSpace, knotState, type NamedKnots } from "../lecture/index.js";
+import { block, para } from "./layout.js";
 
 const STEPS = ["V(S)", "V(O)", "V(A)", "V(B)", "V(O) ⊂ V(A) ⊂ V(B)"] as const;
 /** The lecture's four spaces, each shown at its own step. */
@@ -21,36 +20,24 @@ export const moreExamples = defineSlide({
   title: "Interpretation: More Examples",
   pages: "11",
   steps: STEPS,
-  state: {
-    knots: knotVector({ initial: { knots: [0, 0, 1, 1, 2, 3, 3], degree: 2 } }),
-  },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "figure");
-    root.classList.add("dense");
+  state: { knots: knotState({ knots: [0, 0, 1, 1, 2, 3, 3], degree: 2 }) },
+  layout: { columns: "figure", dense: true },
+  build({ text, figure, set }) {
     para(text, "What each knot vector's space is, in words, and its dimension, counted from the knot vector.");
-    const chain = para(text, "", "V(O) ⊂ V(A) ⊂ V(B)");
-    chain.classList.add("count-sum");
+    const chain = para(text, "", { from: "V(O) ⊂ V(A) ⊂ V(B)", className: "count-sum" });
     para(text, "Adding knots only adds freedom: each space lies inside the next.", "V(O) ⊂ V(A) ⊂ V(B)");
-    const chainHolder = document.createElement("div");
-    chainHolder.dataset.from = "V(O) ⊂ V(A) ⊂ V(B)";
-    text.append(chainHolder);
+    const chainHolder = block(text, "div", { from: "V(O) ⊂ V(A) ⊂ V(B)" });
 
-    const table = document.createElement("table");
-    table.className = "examples-table more-examples";
+    const table = block(figure, "table", { className: "examples-table more-examples" });
     table.innerHTML =
       `<thead><tr><th scope="col"></th><th scope="col">knot vector</th><th scope="col">the space</th>` +
       `<th scope="col">dim</th></tr></thead>`;
-    const body = document.createElement("tbody");
+    const body = block(table, "tbody");
     for (const [e, from] of SPACES) {
-      const row = document.createElement("tr");
-      row.dataset.from = from;
-      row.innerHTML =
+      block(body, "tr", { from }).innerHTML =
         `<th scope="row">V(${e.name})</th><td class="knots">[${e.knots.join("")}]</td>` +
         `<td>${describeSpace(e.knots, e.degree)}</td><td>${dimension(e.knots, e.degree)}</td>`;
-      body.append(row);
     }
-    table.append(body);
-    figure.append(table);
     const plus = (small: NamedKnots, big: NamedKnots) => addedKnots(small.knots, big.knots)!.map(formatFraction);
     chain.textContent =
       `V(O) ⊂ V(A) ⊂ V(B): A is O with the knot ${plus(O, A).join(", ")} added, B is A with ` +
@@ -88,16 +75,11 @@ export const moreExamples = defineSlide({
     });
     cf.describe(chain.textContent);
 
-    const yours = document.createElement("div");
-    yours.className = "your-vector";
-    const heading = document.createElement("h3");
-    heading.textContent = "Your own knot vector";
-    const field = knotField({ examples: [], input: (knots) => set({ knots }) });
-    const answer = document.createElement("p");
-    answer.className = "your-answer";
+    const yours = block(figure, "div", { className: "your-vector" });
+    block(yours, "h3").textContent = "Your own knot vector";
+    const field = knotField(yours, { examples: [], input: (knots) => set({ knots }) });
+    const answer = block(yours, "p", { className: "your-answer" });
     answer.setAttribute("aria-live", "polite");
-    yours.append(heading, field.element, answer);
-    figure.append(yours);
 
     return ({ knots: value }, _step, how) => {
       field.show(value, how.cause === "load");

@@ -1,15 +1,13 @@
 import { number } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
-import { axes } from "../figures/axes.js";
-import { basisGraph } from "../figures/basisGraph.js";
+import { basisFigure } from "../figures/basisFigure.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame } from "../figures/frame.js";
 import { sub } from "../figures/knotAxis.js";
 import { rangeInput } from "../figures/rangeInput.js";
 import { xiMarks } from "../figures/xiMarks.js";
 import { greville } from "../kernel/index.js";
 import { bezierKnots } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { bullets, para } from "./layout.js";
 
 export const grevilleAbscissa = defineSlide({
   title: "Greville Abscissa",
@@ -18,27 +16,21 @@ export const grevilleAbscissa = defineSlide({
   state: {
     n: number({ what: "the degree n", initial: 3, min: 1, max: 6, whole: true }),
   },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set }) {
     para(text, "Question: but what about a basis for $V(A)$? Recall the Bézier case. We had:");
-    const list = document.createElement("ul");
-    text.append(list);
-    para(
-      list,
-      "Special points $\\xi_i = \\frac{i}{n}$ and $Gr_n = \\{\\xi_0, \\xi_1, \\ldots, \\xi_n\\}$.",
-      "Special points ξᵢ = i/n",
-      "li",
-    );
-    para(list, "A basis element $B_i^n(t)$ associated with each point $\\xi_i$.", "A basis element per ξᵢ", "li");
-    para(
-      list,
-      "A control polygon $P = [p_0, \\ldots, p_n]$ with $p_i$ associated with each $\\xi_i$.",
-      "A control point per ξᵢ",
-      "li",
-    );
-    const evaluation = "An evaluation procedure based on interpolation within this polygon.";
-    para(list, evaluation, "A control point per ξᵢ", "li");
+    bullets(text, [
+      [
+        "Special points $\\xi_i = \\frac{i}{n}$ and $Gr_n = \\{\\xi_0, \\xi_1, \\ldots, \\xi_n\\}$.",
+        "Special points ξᵢ = i/n",
+      ],
+      ["A basis element $B_i^n(t)$ associated with each point $\\xi_i$.", "A basis element per ξᵢ"],
+      [
+        "A control polygon $P = [p_0, \\ldots, p_n]$ with $p_i$ associated with each $\\xi_i$.",
+        "A control point per ξᵢ",
+      ],
+      ["An evaluation procedure based on interpolation within this polygon.", "A control point per ξᵢ"],
+    ]);
     para(text, "A similar process happens for general knot vectors.", "A control point per ξᵢ");
 
     const slider = rangeInput(figure, {
@@ -49,28 +41,25 @@ export const grevilleAbscissa = defineSlide({
       value: 3,
       onInput: (n) => set({ n }),
     });
-    const caption = para(figure, "");
-    caption.classList.add("caption");
-    const f = frame(figure, {
+    const caption = para(figure, "", { className: "caption" });
+    const bf = basisFigure(figure, {
       width: 620,
       height: 360,
-      x: [0, 1],
       y: [-0.08, 1.08],
-      label: "",
-      layers: ["axes", "basis", "marks"],
       margin: { top: 16, right: 20, bottom: 40, left: 40 },
+      yTicks: [0, 0.5, 1],
+      yLabel: "Bᵢⁿ",
+      over: ["marks"],
     });
-    const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yTicks: [0, 0.5, 1], yLabel: "Bᵢⁿ" });
-    const graph = basisGraph(f.layer("basis"), { x: f.x, y: f.y });
+    const f = bf.frame;
 
     return ({ n }, step) => {
       slider.set(n);
-      ax.draw();
       const knots = bezierKnots(n);
       const xi = greville(knots, n);
       const basis = step.from("A basis element per ξᵢ");
       f.show("basis", basis);
-      graph.draw(knots, n);
+      bf.draw(knots, n);
       xiMarks(f.layer("marks"), f.x, f.y(0) + 2, step.from("Special points ξᵢ = i/n") ? xi : [], 0);
       const grs = xi.map(formatFraction).join(", ");
       caption.textContent =

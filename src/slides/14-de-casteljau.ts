@@ -1,13 +1,13 @@
-import { number, points } from "../deck/codecs.js";
+import { number } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
-import { r2 } from "../figures/frame.js";
-import { PLANE_BOX, planeFigure } from "../figures/planeFigure.js";
-import { rangeInput } from "../figures/rangeInput.js";
+import { casteljauLevels } from "../figures/casteljauLevels.js";
+import { planeFigure } from "../figures/planeFigure.js";
+import { parameterSlider } from "../figures/parameterSlider.js";
 import { xy, xys, type XY } from "../figures/xy.js";
 import { deCasteljau } from "../kernel/index.js";
-import { RECAP_POINTS, bezierSpline } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { RECAP_POINTS, bezierSpline, planePoints } from "../lecture/index.js";
+import { block, para } from "./layout.js";
 
 /** The steps, one per level of interpolation. */
 const LEVELS = ["The first level", "The second level", "The third level: f(t)"] as const;
@@ -18,35 +18,23 @@ export const deCasteljauSlide = defineSlide({
   steps: LEVELS,
   state: {
     t: number({ what: "the parameter t", initial: 0.4, min: 0, max: 1 }),
-    p: points({ what: "the control points", initial: RECAP_POINTS, box: PLANE_BOX }),
+    p: planePoints(RECAP_POINTS, { what: "the control points" }),
   },
-  build({ root, set, state, replay }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set, setAndReplay, state }) {
     para(
       text,
       "To evaluate the Bézier curve at $t$: interpolate between each two neighbours of the polygon in the ratio " +
         "$t : 1-t$, then between the new points, and so on, until one point is left. That point is $f(t)$.",
     );
-    const status = para(text, "");
-    status.classList.add("eval-status");
+    const status = para(text, "", { className: "eval-status" });
     para(
       text,
       "With $n + 1$ control points this takes $n(n+1)/2$ interpolations: " +
         `here ${deCasteljau(RECAP_POINTS, 0).interpolations}. Drag $t$, the points, or step through the levels.`,
-    ).classList.add("caption");
-    const slider = rangeInput(text, {
-      label: "t",
-      min: 0,
-      max: 1,
-      step: 0.01,
-      value: 0.4,
-      onInput(t) {
-        const problem = set({ t });
-        if (problem === null) replay();
-        return problem;
-      },
-    });
+      { className: "caption" },
+    );
+    const slider = parameterSlider(text, { value: 0.4, onInput: (t) => setAndReplay({ t }) });
     const fig = planeFigure(figure, {
       height: 440,
       layers: ["levels"],
@@ -58,9 +46,8 @@ export const deCasteljauSlide = defineSlide({
       },
     });
     const f = fig.frame;
-    const message = para(figure, "");
-    message.classList.add("knot-message");
-    message.setAttribute("role", "status");
+    const levelsOf = casteljauLevels(f.layer("levels"), { x: f.x, y: f.y, r: 5, final: 8 });
+    const message = block(figure, "p", { className: "knot-message", role: "status" });
 
     return ({ t, p }, step) => {
       slider.set(t);
@@ -70,24 +57,8 @@ export const deCasteljauSlide = defineSlide({
       const shown = LEVELS.filter((name) => step.from(name)).length;
       const levels = dc.levels.slice(1, shown + 1).map((l) => xys(l));
       const last = levels.length - 1;
-      const lv = f
-        .layer("levels")
-        .selectAll<SVGGElement, XY[]>("g.level")
-        .data(levels)
-        .join((e) => {
-          const g = e.append("g").attr("class", "level");
-          g.append("polyline");
-          return g;
-        });
-      lv.classed("final", (l) => l.length === 1);
-      lv.select("polyline").attr("points", (l) => l.map((q) => `${r2(f.x(q[0]))},${r2(f.y(q[1]))}`).join(" "));
       // The level of one point is the last: that point, f(t), is drawn larger.
-      lv.selectAll<SVGCircleElement, { q: XY; end: boolean }>("circle")
-        .data((l) => l.map((q) => ({ q, end: l.length === 1 })))
-        .join("circle")
-        .attr("r", (d) => (d.end ? 8 : 5))
-        .attr("cx", (d) => r2(f.x(d.q[0])))
-        .attr("cy", (d) => r2(f.y(d.q[1])));
+      levelsOf.draw(levels);
       const made = levels.reduce((s, l) => s + l.length, 0);
       const value = xy(dc.value);
       status.textContent = step.before("The first level")

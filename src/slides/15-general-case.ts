@@ -1,57 +1,42 @@
-import { knotVector } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction, fractionTex } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { r2 } from "../figures/frame.js";
+import { groups } from "../figures/groups.js";
+import { knotFrame } from "../figures/knotFrame.js";
 import { sub } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
 import { tex } from "../figures/math.js";
 import { tween } from "../figures/motion.js";
 import { breakpoints, greville, knotRuns } from "../kernel/index.js";
-import { D_AS_PRINTED, EXAMPLES, O, S } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { O, S, VALID_EXAMPLES, knotState } from "../lecture/index.js";
+import { block, para } from "./layout.js";
 
 export const generalCase = defineSlide({
   title: "The General Case",
   pages: "15",
   steps: ["The first window", "The window slides", "What the averages say"],
-  state: {
-    knots: knotVector({ initial: { knots: O.knots, degree: O.degree } }),
-  },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  state: { knots: knotState(O) },
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set }) {
     para(
       text,
       "We pick the knot vector $O = [0,0,0,2,4,4,4]$. We define $Gr(O)$ to be the averages of $D$ consecutive " +
         "knots in the knot vector:",
     );
-    para(text, "$\\xi_i = \\dfrac{\\beta_i + \\beta_{i+1} + \\ldots + \\beta_{i+D-1}}{D}$", "", "div").classList.add(
-      "display-math",
-    );
+    para(text, "$\\xi_i = \\dfrac{\\beta_i + \\beta_{i+1} + \\ldots + \\beta_{i+D-1}}{D}$", {
+      tag: "div",
+      className: "display-math",
+    });
     const result = para(text, "", "The window slides");
-    const claims = document.createElement("ul");
-    claims.dataset.from = "What the averages say";
-    text.append(claims);
+    const claims = block(text, "ul", { from: "What the averages say" });
     para(
       text,
       "Corrected: the lecture names this knot vector A and writes Gr(A); it is O, the knot vector of the examples.",
-      "What the averages say",
-    ).classList.add("correction");
+      { from: "What the averages say", className: "correction" },
+    );
 
-    const field = knotField({
-      examples: EXAMPLES.filter((e) => e !== D_AS_PRINTED),
-      input: (knots) => set({ knots }),
-    });
-    figure.append(field.element);
-    const f = frame(figure, {
-      width: 620,
-      height: 330,
-      x: [0, 4],
-      y: [0, 1],
-      label: "",
-      layers: ["boxes", "windows", "line"],
-      margin: { top: 10, right: 30, bottom: 10, left: 30 },
-    });
+    const field = knotField(figure, { examples: VALID_EXAMPLES, input: (knots) => set({ knots }) });
+    const f = knotFrame(figure, { height: 330, layers: ["boxes", "windows", "line"] });
     const bezier = greville(S.knots, S.degree);
 
     return (state, step, how) => {
@@ -65,16 +50,10 @@ export const generalCase = defineSlide({
       const boxW = Math.min(52, 560 / m);
       const left = 310 - (boxW * m) / 2;
       const boxes = knots.map((k, i) => ({ k, i, x: left + i * boxW }));
-      const g = f
-        .layer("boxes")
-        .selectAll<SVGGElement, (typeof boxes)[number]>("g.knot-box")
-        .data(boxes)
-        .join((e) => {
-          const gg = e.append("g").attr("class", "knot-box");
-          gg.append("rect");
-          gg.append("text").attr("text-anchor", "middle");
-          return gg;
-        });
+      const g = groups(f.layer("boxes"), "knot-box", boxes, (box) => {
+        box.append("rect");
+        box.append("text").attr("text-anchor", "middle");
+      });
       g.select("rect")
         .attr("x", (d) => r2(d.x + 2))
         .attr("y", 10)
@@ -109,18 +88,18 @@ export const generalCase = defineSlide({
       // One window per Greville abscissa: a bracket over D knots, and a drop to xi on the line.
       const count = step.from("The window slides") ? xi.length : step.from("The first window") ? 1 : 0;
       const windows = xi.slice(0, count).map((x, i) => ({ x, i, x0: left + i * boxW, x1: left + (i + degree) * boxW }));
-      const w = f
-        .layer("windows")
-        .selectAll<SVGGElement, (typeof windows)[number]>("g.window")
-        .data(windows, (d) => String(d.i))
-        .join((e) => {
-          const gg = e.append("g").attr("class", "window");
-          gg.append("path").attr("class", "bracket");
-          gg.append("line").attr("class", "drop");
-          gg.append("circle").attr("r", 6);
-          gg.append("text").attr("class", "xi-label").attr("text-anchor", "middle");
-          return gg;
-        });
+      const w = groups(
+        f.layer("windows"),
+        "window",
+        windows,
+        (win) => {
+          win.append("path").attr("class", "bracket");
+          win.append("line").attr("class", "drop");
+          win.append("circle").attr("r", 6);
+          win.append("text").attr("class", "xi-label").attr("text-anchor", "middle");
+        },
+        (d) => String(d.i),
+      );
       w.select("path")
         .attr("d", (d) => `M${r2(d.x0 + 3)},52 l0,8 L${r2(d.x1 - 3)},60 l0,-8`)
         .attr("transform", (d) => `translate(0, ${(d.i % 3) * 6})`);

@@ -1,4 +1,3 @@
-import { number } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { fixed, formatFraction, fractionTex } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
@@ -8,11 +7,11 @@ import { insertionLayer } from "../figures/insertionLayer.js";
 import { knotAxis, sub } from "../figures/knotAxis.js";
 import { tex } from "../figures/math.js";
 import { overGreville } from "../figures/xy.js";
-import { checkInsertion, evaluateMany, insertKnot, type Spline } from "../kernel/index.js";
-import { O, O_VALUES, etaTex, qTex } from "../lecture/index.js";
-import { columns, para, toolbar } from "./layout.js";
+import { checkInsertion, evaluateMany, insertKnot } from "../kernel/index.js";
+import { O, O_VALUES, etaTex, functionSpline, parameterState, qTex } from "../lecture/index.js";
+import { block, bullets, para, toolbar } from "./layout.js";
 
-const base: Spline = { degree: O.degree, knots: O.knots, points: O_VALUES.map((v) => [v]) };
+const base = functionSpline(O, O_VALUES);
 const [low, high] = [O.knots[0]!, O.knots[O.knots.length - 1]!];
 
 export const knotInsertion = defineSlide({
@@ -20,49 +19,32 @@ export const knotInsertion = defineSlide({
   pages: "17",
   steps: ["Compute Gr(A)", "Each η between two adjacent ξ", "The same weights on the points", "The curve is unchanged"],
   state: {
-    t: number({
-      what: "the knot to insert",
-      initial: 2,
-      min: low,
-      max: high,
-      refine: (t) => checkInsertion(base, t)[0]?.message ?? null,
-    }),
+    t: parameterState(base, 2, { what: "the knot to insert", check: checkInsertion }),
   },
-  build({ root, set }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set }) {
     para(
       text,
       "The basic process is knot insertion. We are given a polygon $P = P(O)$ on $Gr(O)$, and $A$ is obtained " +
         "from $O$ by inserting a knot. We construct a polygon $Q = P(A)$ on $Gr(A)$ from $P(O)$:",
     );
-    const list = document.createElement("ul");
-    text.append(list);
-    para(
-      list,
-      "Compute $Gr(A)$. This set has one more element than $Gr(O)$; each element of $Gr(A)$ lies between two " +
-        "elements of $Gr(O)$ or is equal to one of them.",
-      "Compute Gr(A)",
-      "li",
-    );
-    para(
-      list,
-      "For each $\\eta \\in Gr(A)$, express $\\eta$ as a convex combination of two adjacent elements $\\xi_i$ " +
-        "and $\\xi_{i+1}$ of $Gr(O)$.",
-      "Each η between two adjacent ξ",
-      "li",
-    );
-    para(
-      list,
-      "Use these coefficients to obtain $Q(\\eta)$ as a convex combination of $P(\\xi_i)$ and $P(\\xi_{i+1})$.",
-      "The same weights on the points",
-      "li",
-    );
-    const etas = document.createElement("div");
-    etas.className = "formulas two-columns";
-    etas.dataset.from = "Each η between two adjacent ξ";
-    const unchanged = para(text, "", "The curve is unchanged");
-    unchanged.classList.add("caption");
+    bullets(text, [
+      [
+        "Compute $Gr(A)$. This set has one more element than $Gr(O)$; each element of $Gr(A)$ lies between two " +
+          "elements of $Gr(O)$ or is equal to one of them.",
+        "Compute Gr(A)",
+      ],
+      [
+        "For each $\\eta \\in Gr(A)$, express $\\eta$ as a convex combination of two adjacent elements $\\xi_i$ " +
+          "and $\\xi_{i+1}$ of $Gr(O)$.",
+        "Each η between two adjacent ξ",
+      ],
+      [
+        "Use these coefficients to obtain $Q(\\eta)$ as a convex combination of $P(\\xi_i)$ and $P(\\xi_{i+1})$.",
+        "The same weights on the points",
+      ],
+    ]);
+    const unchanged = para(text, "", { from: "The curve is unchanged", className: "caption" });
 
     const fig = functionFigure(figure, {
       width: 640,
@@ -82,9 +64,7 @@ export const knotInsertion = defineSlide({
       layers: ["axis", "gr"],
       margin: { top: 8, right: 16, bottom: 8, left: 40 },
     });
-    const message = para(figure, "");
-    message.classList.add("knot-message");
-    message.setAttribute("role", "status");
+    const message = block(figure, "p", { className: "knot-message", role: "status" });
     const pick = (t: number) => {
       const problem = set({ t });
       message.textContent = problem ?? "";
@@ -100,7 +80,7 @@ export const knotInsertion = defineSlide({
       message.textContent = "";
       return set({ t });
     });
-    figure.append(etas);
+    const etas = block(figure, "div", { className: "formulas two-columns", from: "Each η between two adjacent ξ" });
     const samples = Array.from({ length: 161 }, (_, i) => low + ((high - low) * i) / 160);
     const before = evaluateMany(base, samples);
 

@@ -1,13 +1,12 @@
-import { points } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { tex } from "../figures/math.js";
-import { PLANE_BOX, planeFigure } from "../figures/planeFigure.js";
+import { planeFigure } from "../figures/planeFigure.js";
 import { xys, type XY } from "../figures/xy.js";
 import { insertKnot, type InsertionWeight, type Spline } from "../kernel/index.js";
-import { O, etaTex, qTex } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { O, etaTex, planePoints, qTex } from "../lecture/index.js";
+import { block, para } from "./layout.js";
 
 /** The control points of P in the plane, one per element of Gr(O). */
 const POINTS: readonly XY[] = [
@@ -36,16 +35,13 @@ export const pictorially = defineSlide({
   title: "Pictorially",
   pages: "18",
   steps: STEPS,
-  state: { p: points({ what: "the control polygon", initial: POINTS, box: PLANE_BOX }) },
-  build({ root, set, state }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  state: { p: planePoints(POINTS) },
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set, state }) {
     para(text, "Inserting 2 into $O = [0,0,0,2,4,4,4]$, with the control points in the plane. We see that");
     // The weights depend on the knots only: the formulas are the same whatever the points.
     const lecture = insertKnot(spline(POINTS), T);
-    const formulas = document.createElement("div");
-    formulas.className = "formulas big";
-    text.append(formulas);
+    const formulas = block(text, "div", { className: "formulas big" });
     for (const e of etaTex(lecture))
       para(formulas, "", "The new abscissae").innerHTML = tex(e.replace(/^\\eta_\d+ = /, ""));
     const [q3, q4] = qTex(lecture);
@@ -65,9 +61,7 @@ export const pictorially = defineSlide({
       },
     });
     const insertion = insertionLayer(fig.frame.layer("insertion"), { x: fig.frame.x, y: fig.frame.y });
-    const message = para(figure, "");
-    message.className = "state-message";
-    message.setAttribute("role", "status");
+    const message = block(figure, "p", { className: "state-message", role: "status" });
     const combinations = lecture.weights
       .filter(mixed)
       .map(

@@ -1,4 +1,3 @@
-import { number } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { snapValue } from "../figures/constrain.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
@@ -8,13 +7,12 @@ import { insertionLayer } from "../figures/insertionLayer.js";
 import { sub } from "../figures/knotAxis.js";
 import { parameterMarker } from "../figures/parameterMarker.js";
 import { overGreville } from "../figures/xy.js";
-import { checkParameter, evaluate, evaluateByInsertion, greville, multiplicity, type Spline } from "../kernel/index.js";
-import { B, B_VALUES } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { evaluate, evaluateByInsertion, greville, multiplicity } from "../kernel/index.js";
+import { B, B_VALUES, functionSpline, parameterState } from "../lecture/index.js";
+import { block, bullets, para } from "./layout.js";
 
 /** The algorithm's knot vector A: the lecture's B, a cubic with defect 1 at 1 and 2 at 2. */
-const spline: Spline = { degree: B.degree, knots: B.knots, points: B_VALUES.map((v) => [v]) };
-const [low, high] = [B.knots[0]!, B.knots[B.knots.length - 1]!];
+const spline = functionSpline(B, B_VALUES);
 /** One step per insertion of t: at most D of them. */
 const INSERTIONS = ["Insert t: the first time", "Insert t: the second time", "Insert t: the third time"] as const;
 const ORDINAL = ["first", "second", "third"];
@@ -25,35 +23,24 @@ export const evaluation = defineSlide({
   pages: "19",
   steps: ["Compute Gr(A)", ...INSERTIONS, "Read f(t) off the polygon"],
   state: {
-    t: number({
-      what: "the parameter t",
-      initial: 3,
-      min: low,
-      max: high,
-      refine: (t) => checkParameter(spline, t)[0]?.message ?? null,
-    }),
+    t: parameterState(spline, 3),
   },
-  build({ root, set, replay }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure, setAndReplay }) {
     para(text, "Inputs: the knot vector $A$, the control polygon on $Gr(A)$, the parameter $t$. Output: $f(t)$.");
-    const algo = document.createElement("ol");
-    algo.className = "algorithm";
-    text.append(algo);
-    para(algo, "Compute $Gr(A)$ and store it.", undefined, "li");
-    const inserting = para(
-      algo,
-      "Insert $t$ into $A$ $D$ times, or till the multiplicity of $t$ becomes $D$: each time add $t$, " +
-        "re-compute the Greville abscissae and interpolate to get the new control polygon.",
-      undefined,
-      "li",
-    );
-    para(algo, "Now $t$ is a Greville abscissa. Read off the value at $t$ as $f(t)$.", undefined, "li");
-    const status = para(text, "");
-    status.classList.add("eval-status");
-    const why = para(text, "");
-    why.classList.add("caption");
-    para(text, "This is de Boor's algorithm. Drag t, or play the steps.").classList.add("caption");
+    const inserting = bullets(
+      text,
+      [
+        "Compute $Gr(A)$ and store it.",
+        "Insert $t$ into $A$ $D$ times, or till the multiplicity of $t$ becomes $D$: each time add $t$, " +
+          "re-compute the Greville abscissae and interpolate to get the new control polygon.",
+        "Now $t$ is a Greville abscissa. Read off the value at $t$ as $f(t)$.",
+      ],
+      { ordered: true, className: "algorithm" },
+    )[1]!;
+    const status = para(text, "", { className: "eval-status" });
+    const why = para(text, "", { className: "caption" });
+    para(text, "This is de Boor's algorithm. Drag t, or play the steps.", { className: "caption" });
 
     const fig = functionFigure(figure, {
       width: 640,
@@ -64,18 +51,14 @@ export const evaluation = defineSlide({
     });
     const f = fig.frame;
     const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
-    const message = para(figure, "");
-    message.className = "state-message";
-    message.setAttribute("role", "status");
+    const message = block(figure, "p", { className: "state-message", role: "status" });
     const marker = parameterMarker(f.layer("marker"), {
       x: f.x,
       baseline: f.height - 26,
       top: 14,
       snap: (v) => snapValue(v, 0.05),
       onMove(t) {
-        const problem = set({ t });
-        message.textContent = problem ?? "";
-        if (problem === null) replay();
+        message.textContent = setAndReplay({ t }) ?? "";
       },
     });
 

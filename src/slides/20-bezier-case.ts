@@ -1,14 +1,13 @@
-import { number, points } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
-import { r2 } from "../figures/frame.js";
+import { casteljauLevels } from "../figures/casteljauLevels.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
-import { PLANE_BOX, planeFigure } from "../figures/planeFigure.js";
-import { rangeInput } from "../figures/rangeInput.js";
+import { planeFigure } from "../figures/planeFigure.js";
+import { parameterSlider } from "../figures/parameterSlider.js";
 import { xy, xys, type XY } from "../figures/xy.js";
-import { checkParameter, deCasteljau, evaluateByInsertion } from "../kernel/index.js";
-import { agreement, bezierSpline } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { deCasteljau, evaluateByInsertion } from "../kernel/index.js";
+import { agreement, bezierSpline, parameterState, planePoints } from "../lecture/index.js";
+import { block, columns, para } from "./layout.js";
 
 /** A cubic Bézier polygon: on S = [0,0,0,1,1,1] its four points are the B-spline's. */
 const POINTS: readonly XY[] = [
@@ -29,31 +28,20 @@ export const bezierCase = defineSlide({
   pages: "20",
   steps: INSERTIONS,
   state: {
-    t: number({
-      what: "the parameter t",
-      initial: 0.35,
-      min: 0,
-      max: 1,
-      refine: (t) => checkParameter(bezierSpline(POINTS), t)[0]?.message ?? null,
-    }),
-    p: points({ what: "the control polygon", initial: POINTS, box: PLANE_BOX }),
+    t: parameterState(bezierSpline(POINTS), 0.35),
+    p: planePoints(POINTS),
   },
-  build({ root, set, state, replay }) {
-    root.classList.add("dense");
-    const intro = document.createElement("div");
-    root.append(intro);
+  layout: { dense: true },
+  build({ root, set, setAndReplay, state }) {
+    const intro = block(root, "div");
     para(
       intro,
       "On $S = [0,0,0,1,1,1]$ the evaluation by knot insertion (left) and de Casteljau's construction (right) " +
         "make the same points, level by level. Drag t or the points.",
     );
-    const compare = para(intro, "");
-    compare.classList.add("caption");
+    const compare = para(intro, "", { className: "caption" });
     const { text: left, figure: right } = columns(root, "even");
     const shape = { width: 600, height: 340, samplesPerSpan: 80, layers: ["work"] } as const;
-    const message = document.createElement("p");
-    message.className = "state-message";
-    message.setAttribute("role", "status");
     // Both figures show the same points; only the left one takes them in the tab order.
     const fl = planeFigure(left, {
       ...shape,
@@ -64,19 +52,14 @@ export const bezierCase = defineSlide({
     });
     const fr = planeFigure(right, { ...shape, readonly: true });
     const insertion = insertionLayer(fl.frame.layer("work"), { x: fl.frame.x, y: fl.frame.y, labels: false });
-    const slider = rangeInput(intro, {
-      label: "t",
-      min: 0,
-      max: 1,
-      step: 0.01,
+    const levelsOf = casteljauLevels(fr.frame.layer("work"), { x: fr.frame.x, y: fr.frame.y, r: 6 });
+    const slider = parameterSlider(intro, {
       value: state().t,
       onInput(t) {
-        const problem = set({ t });
-        message.textContent = problem ?? "";
-        if (problem === null) replay();
+        message.textContent = setAndReplay({ t }) ?? "";
       },
     });
-    intro.append(message);
+    const message = block(intro, "p", { className: "state-message", role: "status" });
 
     return ({ t, p }, step, how) => {
       const s = bezierSpline(p);
@@ -93,24 +76,7 @@ export const bezierCase = defineSlide({
       insertion.draw(ins === null ? null : { before, after: xys(ins.spline.points), weights: ins.weights }, how.ms);
       // de Casteljau's levels up to this step, each level's points.
       const levels = dc.levels.slice(1, reached + 1).map((l) => l.map(xy));
-      const fx = fr.frame.x;
-      const fy = fr.frame.y;
-      const lv = fr.frame
-        .layer("work")
-        .selectAll<SVGGElement, XY[]>("g.level")
-        .data(levels)
-        .join((e) => {
-          const g = e.append("g").attr("class", "level");
-          g.append("polyline");
-          return g;
-        });
-      lv.select("polyline").attr("points", (l) => l.map((q) => `${r2(fx(q[0]))},${r2(fy(q[1]))}`).join(" "));
-      lv.selectAll<SVGCircleElement, XY>("circle")
-        .data((l) => l)
-        .join("circle")
-        .attr("r", 6)
-        .attr("cx", (q) => r2(fx(q[0])))
-        .attr("cy", (q) => r2(fy(q[1])));
+      levelsOf.draw(levels);
       if (ins === null) {
         compare.textContent =
           `t = ${formatFraction(t)}. Step through: each insertion of t makes the points of one level ` +

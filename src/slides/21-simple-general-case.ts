@@ -6,7 +6,7 @@ import { tex } from "../figures/math.js";
 import { pieceColour } from "../figures/palette.js";
 import { basis, evaluateByInsertion, type Insertion, type Spline } from "../kernel/index.js";
 import { SMALL, agreement } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { para } from "./layout.js";
 
 /** The unit polygons on [0,0,1,2,2]: evaluating them gives every control point's coefficient at once. */
 const UNIT: Spline = {
@@ -52,9 +52,8 @@ export const simpleGeneralCase = defineSlide({
     "f(t) in p₁, p₂, p₃",
     "The coefficients are the basis functions",
   ],
-  build({ root }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure }) {
     para(
       text,
       "On $[0,0,1,2,2]$, take $t \\in [1, 2]$; the three control points that play a role there are called " +
@@ -62,18 +61,15 @@ export const simpleGeneralCase = defineSlide({
     );
     const [first, second] = weightForms();
     const name = (i: number) => `p_${i}`;
-    const d1 = para(text, "", "The first insertion of t", "div");
+    const d1 = para(text, "", { from: "The first insertion of t", tag: "div", className: "formulas" });
     d1.innerHTML = first!
       .map((w) => tex(`q_${w.index} = \\left(1 - (${w.w})\\right) ${name(w.left)} + (${w.w})\\, ${name(w.right)}`))
       .join("<br>");
-    d1.classList.add("formulas");
-    const d2 = para(text, "", "The second insertion of t", "div");
+    const d2 = para(text, "", { from: "The second insertion of t", tag: "div", className: "formulas" });
     d2.innerHTML = second!
       .map((w) => tex(`f(t) = \\left(1 - (${w.w})\\right) q_${w.left} + (${w.w})\\, q_${w.right}`))
       .join("<br>");
-    d2.classList.add("formulas");
-    const d3 = para(text, "", "f(t) in p₁, p₂, p₃", "div");
-    d3.classList.add("formulas");
+    const d3 = para(text, "", { from: "f(t) in p₁, p₂, p₃", tag: "div", className: "formulas" });
     d3.innerHTML = tex(
       "f(t) = p_1 \\frac{(2-t)^2}{2} + p_2 \\left[\\frac{(2-t)t}{2} + (2-t)(t-1)\\right] + p_3 (t-1)^2",
     );
@@ -83,10 +79,9 @@ export const simpleGeneralCase = defineSlide({
         "With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the insertions " +
         "and the basis functions agree on $(2-t)(t-1)$. The figure draws the printed coefficient dashed: it " +
         "misses them.",
-      "f(t) in p₁, p₂, p₃",
-    ).classList.add("correction");
-    const check = para(text, "", "The coefficients are the basis functions");
-    check.classList.add("caption");
+      { from: "f(t) in p₁, p₂, p₃", className: "correction" },
+    );
+    const check = para(text, "", { from: "The coefficients are the basis functions", className: "caption" });
 
     const f = frame(figure, {
       width: 620,
@@ -108,7 +103,8 @@ export const simpleGeneralCase = defineSlide({
       figure,
       "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the basis functions " +
         "f₁, f₂, f₃ (numbered from 0, as on Basis Functions). Dashed: the printed coefficient of p₂.",
-    ).classList.add("caption");
+      { className: "caption" },
+    );
 
     // Nothing here changes with the state: the figure is drawn once, and the steps show its layers.
     const ts = Array.from({ length: 41 }, (_, i) => 1 + i / 40);

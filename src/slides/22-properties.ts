@@ -1,14 +1,13 @@
-import { number, points } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { convexHull } from "../figures/hull.js";
-import { PLANE_BOX, planeFigure } from "../figures/planeFigure.js";
-import { rangeInput } from "../figures/rangeInput.js";
+import { planeFigure } from "../figures/planeFigure.js";
+import { parameterSlider } from "../figures/parameterSlider.js";
 import { xy, type XY } from "../figures/xy.js";
-import { basis, checkParameter, evaluate, evaluateMany, support, type Spline } from "../kernel/index.js";
-import { B } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { basis, evaluate, evaluateMany, support, type Spline } from "../kernel/index.js";
+import { B, parameterState, planePoints } from "../lecture/index.js";
+import { block, bullets, para } from "./layout.js";
 
 /** Seven control points in the plane, one per Greville abscissa of B. */
 const POINTS: readonly XY[] = [
@@ -30,51 +29,34 @@ export const properties = defineSlide({
   pages: "22",
   steps: ["f(t) is a convex combination", "Locality"],
   state: {
-    t: number({
-      what: "the parameter t",
-      initial: 2.6,
-      min: low,
-      max: high,
-      refine: (t) => checkParameter(spline(POINTS), t)[0]?.message ?? null,
-    }),
-    p: points({ what: "the control polygon", initial: POINTS, box: PLANE_BOX }),
+    t: parameterState(spline(POINTS), 2.6),
+    p: planePoints(POINTS),
   },
-  build({ root, set, state }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set, state }) {
     para(text, "From the evaluation procedure, certain properties are obvious:");
-    const list = document.createElement("ul");
-    text.append(list);
-    para(
-      list,
-      "The point $f(t)$ is a convex combination of the control points: in every stage of the de Boor algorithm " +
-        "the new points are convex combinations of earlier points. So $f(t)$ lies in the convex hull of the " +
-        "$D+1$ points that play a role (shaded). Drag $t$.",
-      "f(t) is a convex combination",
-      "li",
-    );
-    para(
-      list,
-      "Locality: if $\\beta_i \\le t < \\beta_{i+1}$, only $\\xi_{i-D+1}, \\ldots, \\xi_{i+1}$ play a role, so " +
-        "$f(t)$ is determined by $p_{i-D+1}, \\ldots, p_{i+1}$ alone. Drag a control point: the part of the " +
-        "curve that moves is highlighted, and it is exactly that point's support.",
-      "Locality",
-      "li",
-    );
-    const status = para(text, "");
-    status.classList.add("caption");
-    const message = document.createElement("p");
-    message.className = "state-message";
-    message.setAttribute("role", "status");
-    const slider = rangeInput(figure, {
-      label: "t",
+    bullets(text, [
+      [
+        "The point $f(t)$ is a convex combination of the control points: in every stage of the de Boor algorithm " +
+          "the new points are convex combinations of earlier points. So $f(t)$ lies in the convex hull of the " +
+          "$D+1$ points that play a role (shaded). Drag $t$.",
+        "f(t) is a convex combination",
+      ],
+      [
+        "Locality: if $\\beta_i \\le t < \\beta_{i+1}$, only $\\xi_{i-D+1}, \\ldots, \\xi_{i+1}$ play a role, so " +
+          "$f(t)$ is determined by $p_{i-D+1}, \\ldots, p_{i+1}$ alone. Drag a control point: the part of the " +
+          "curve that moves is highlighted, and it is exactly that point's support.",
+        "Locality",
+      ],
+    ]);
+    const status = para(text, "", { className: "caption" });
+    const slider = parameterSlider(figure, {
       min: low,
       max: high,
-      step: 0.01,
       value: state().t,
       onInput: (t) => (message.textContent = set({ t }) ?? ""),
     });
-    figure.append(message);
+    const message = block(figure, "p", { className: "state-message", role: "status" });
     // Transient, not kept in a link: the polygon as it was when the drag (or key press) began.
     let moved: { index: number; before: readonly XY[] } | null = null;
     let dragging = false;

@@ -1,16 +1,13 @@
-import { knotVector } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
-import { axes } from "../figures/axes.js";
-import { basisGraph } from "../figures/basisGraph.js";
+import { basisFigure } from "../figures/basisFigure.js";
 import { formatFraction } from "../figures/fraction.js";
-import { frame } from "../figures/frame.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { sub } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
 import { pieceColour } from "../figures/palette.js";
-import { basis, dimension, support, type Spline } from "../kernel/index.js";
-import { B, D_AS_PRINTED, EXAMPLES, SMALL, agreement } from "../lecture/index.js";
-import { columns, para } from "./layout.js";
+import { basis, dimension, support } from "../kernel/index.js";
+import { B, SMALL, VALID_EXAMPLES, agreement, functionSpline, knotState } from "../lecture/index.js";
+import { block, para, paras } from "./layout.js";
 
 const UNIT_STEPS = [
   "f₀: the polygon [1, 0, 0, 0]",
@@ -20,41 +17,36 @@ const UNIT_STEPS = [
 ] as const;
 
 /** The spline of [0,0,1,2,2] whose control polygon is 1 in place i + 1 and 0 elsewhere: f_i. */
-const unit = (i: number): Spline => ({
-  degree: SMALL.degree,
-  knots: SMALL.knots,
-  points: UNIT_STEPS.map((_, j) => [j === i ? 1 : 0]),
-});
+const unit = (i: number) =>
+  functionSpline(
+    SMALL,
+    UNIT_STEPS.map((_, j) => (j === i ? 1 : 0)),
+  );
 
 export const basisFunctions = defineSlide({
   title: "Basis Functions",
   pages: "23",
   steps: UNIT_STEPS,
-  build({ root }) {
-    const { text, figure } = columns(root, "text");
-    root.classList.add("dense");
+  layout: { columns: "text", dense: true },
+  build({ text, figure }) {
     para(
       text,
       "What then are the basis functions? Let $\\beta$ be a knot vector, say $[0\\,0\\,1\\,2\\,2]$, which we have " +
         "seen needs 4 control points. The basis functions $f_i(t)$ for $i = 0, \\ldots, 3$ correspond to the " +
         "control polygons",
     );
-    para(text, "$\\{[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]\\}$", undefined, "div").classList.add(
-      "display-math",
-    );
+    para(text, "$\\{[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]\\}$", {
+      tag: "div",
+      className: "display-math",
+    });
     para(
       text,
       "Each is the function whose control polygon is 1 at one Greville abscissa and 0 at the others. " +
         "Any member of $V$ is $\\sum_i p_i f_i$.",
     );
-    const grid = document.createElement("div");
-    grid.className = "basis-grid";
-    figure.append(grid);
+    const grid = block(figure, "div", { className: "basis-grid" });
     const panels = UNIT_STEPS.map((name, i) => {
-      const cell = document.createElement("div");
-      cell.dataset.from = name;
-      grid.append(cell);
-      const fig = functionFigure(cell, {
+      const fig = functionFigure(block(grid, "div", { from: name }), {
         width: 300,
         height: 190,
         yDomain: [-0.1, 1.1],
@@ -85,51 +77,43 @@ export const basisFunctionsAny = defineSlide({
   title: "Basis Functions: any knot vector",
   pages: "24",
   steps: [ALL],
-  state: { knots: knotVector({ initial: { knots: B.knots, degree: B.degree } }) },
-  build({ root, set, state: now }) {
-    const { text, figure } = columns(root, "even");
-    root.classList.add("dense");
-    para(text, "The same for any knot vector: type one to see all its $m - D + 1$ basis functions.");
-    para(
-      text,
-      "They are non-negative, and their sum (dashed) is 1 everywhere: a partition of unity. That is why $f(t)$ " +
-        "is a convex combination of the control points.",
-      ALL,
-    );
+  state: { knots: knotState(B) },
+  layout: { columns: "even", dense: true },
+  build({ text, figure, set, state: now }) {
+    paras(text, [
+      "The same for any knot vector: type one to see all its $m - D + 1$ basis functions.",
+      [
+        "They are non-negative, and their sum (dashed) is 1 everywhere: a partition of unity. That is why $f(t)$ " +
+          "is a convex combination of the control points.",
+        ALL,
+      ],
+    ]);
     para(
       text,
       "Point at a basis function to see its support: where it is not zero, the only place its control point acts.",
-    ).classList.add("caption");
-    const info = para(text, "");
-    info.classList.add("caption");
-    const field = knotField({
-      examples: [...EXAMPLES.filter((e) => e !== D_AS_PRINTED), SMALL],
-      input: (knots) => set({ knots }),
-    });
-    figure.append(field.element);
-    const f = frame(figure, {
-      width: 620,
-      height: 330,
-      x: [0, 4],
-      y: [-0.05, 1.1],
-      label: "",
-      layers: ["axes", "support", "basis"],
-      margin: { top: 14, right: 16, bottom: 26, left: 36 },
-    });
-    const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yTicks: [0, 0.5, 1], yLabel: "fᵢ" });
+      { className: "caption" },
+    );
+    const info = para(text, "", { className: "caption" });
+    const field = knotField(figure, { examples: [...VALID_EXAMPLES, SMALL], input: (knots) => set({ knots }) });
     /** The basis function pointed at or focused (transient: a link does not keep it). */
     let focused: number | null = null;
     let count = 0;
-    const graph = basisGraph(f.layer("basis"), {
-      x: f.x,
-      y: f.y,
+    const bf = basisFigure(figure, {
+      width: 620,
+      height: 330,
+      y: [-0.05, 1.1],
+      margin: { top: 14, right: 16, bottom: 26, left: 36 },
+      yTicks: [0, 0.5, 1],
+      yLabel: "fᵢ",
+      under: ["support"],
       sum: true,
       onFocus: (i) => focus(i),
     });
+    const f = bf.frame;
 
     function focus(i: number | null): void {
       focused = i !== null && i < count ? i : null;
-      graph.highlight(focused);
+      bf.graph.highlight(focused);
       const { knots, degree } = now().knots;
       const band = focused === null ? [] : [support(knots, degree, focused)];
       f.layer("support")
@@ -151,9 +135,7 @@ export const basisFunctionsAny = defineSlide({
     return (state, step, how) => {
       const { knots, degree } = state.knots;
       field.show(state.knots, how.cause === "load");
-      f.x.domain([knots[0]!, knots[knots.length - 1]!]);
-      ax.draw();
-      const { values } = graph.draw(knots, degree, { showSum: step.from(ALL) });
+      const { values } = bf.draw(knots, degree, { showSum: step.from(ALL) });
       count = dimension(knots, degree);
       focus(focused);
       const gap = Math.max(...values.map((v) => Math.abs(v.reduce((s, x) => s + x, 0) - 1)));

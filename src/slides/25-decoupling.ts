@@ -1,13 +1,14 @@
 import type { KnotVector } from "../deck/codecs.js";
-import { defineSlide } from "../deck/slide.js";
+import { defineSlide, type How, type Slide, type Step } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
+import { groups } from "../figures/groups.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { knotField, type KnotField } from "../figures/knotField.js";
 import { pieceColour } from "../figures/palette.js";
 import { planeFigure, type PlaneFigure } from "../figures/planeFigure.js";
 import { xys, type XY } from "../figures/xy.js";
-import { decouple } from "../kernel/index.js";
+import { decouple, type Spline } from "../kernel/index.js";
 import { agreement } from "../lecture/index.js";
 import {
   CHECKS_PER_PIECE,
@@ -18,7 +19,7 @@ import {
   plan,
   splineFor,
 } from "../lecture/decoupling.js";
-import { columns, para } from "./layout.js";
+import { para } from "./layout.js";
 
 const QUESTION =
   "Question: what is the connection between piece-wise Bézier and B-spline? For the knot vector $\\beta$, " +
@@ -34,7 +35,7 @@ interface Piece {
 }
 
 /** What the three Decoupling pages share: the question, two lines of status, the knot field, one figure. */
-interface Layout {
+interface View {
   status: HTMLElement;
   detail: HTMLElement;
   field: KnotField;
@@ -46,16 +47,15 @@ interface Layout {
   describe(title: string, v: KnotVector): void;
 }
 
-function layout(root: HTMLElement, set: (patch: { knots: KnotVector }) => string | null): Layout {
-  const { text, figure } = columns(root, "even");
-  root.classList.add("dense");
+/** The shared view, laid out in the columns of a Decoupling page. */
+function view(
+  { text, figure }: { text: HTMLElement; figure: HTMLElement },
+  set: (patch: { knots: KnotVector }) => string | null,
+): View {
   para(text, QUESTION);
-  const status = para(text, "");
-  status.classList.add("eval-status");
-  const detail = para(text, "");
-  detail.classList.add("caption");
-  const field = knotField({ examples: DECOUPLE_EXAMPLES, input: (knots) => set({ knots }) });
-  figure.append(field.element);
+  const status = para(text, "", { className: "eval-status" });
+  const detail = para(text, "", { className: "caption" });
+  const field = knotField(figure, { examples: DECOUPLE_EXAMPLES, input: (knots) => set({ knots }) });
   const fig = planeFigure(figure, { readonly: true, height: 400, samplesPerSpan: 50, layers: ["pieces", "insertion"] });
   const f = fig.frame;
   const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y, labels: false });
@@ -67,16 +67,10 @@ function layout(root: HTMLElement, set: (patch: { knots: KnotVector }) => string
     fig,
     insertion,
     pieces(pieces, curves) {
-      const g = f
-        .layer("pieces")
-        .selectAll<SVGGElement, Piece>("g.bezier-piece")
-        .data(pieces)
-        .join((e) => {
-          const gg = e.append("g").attr("class", "bezier-piece");
-          gg.append("polyline");
-          gg.append("path").attr("class", "piece-curve");
-          return gg;
-        });
+      const g = groups(f.layer("pieces"), "bezier-piece", pieces, (piece) => {
+        piece.append("polyline");
+        piece.append("path").attr("class", "piece-curve");
+      });
       g.attr("stroke", (p) => pieceColour(p.i)).attr("color", (p) => pieceColour(p.i));
       g.select("polyline").attr("points", (p) => p.points.map(px).join(" "));
       g.select("path.piece-curve").attr("d", (p) =>
@@ -100,35 +94,65 @@ function layout(root: HTMLElement, set: (patch: { knots: KnotVector }) => string
   };
 }
 
+type State = { knots: typeof DECOUPLE_KNOTS };
+
+/** What a Decoupling page draws from: the knot vector, its spline and the spline decoupled. */
+interface Decoupled {
+  knots: KnotVector;
+  spline: Spline;
+  run: ReturnType<typeof decouple>;
+}
+
+/**
+ * A Decoupling page: the shared view and state (the knot vector). Its render shows the state in
+ * the field, decouples the spline, lets the page draw its part, and describes the figure.
+ */
+function decouplingSlide<const N extends string>(o: {
+  title: string;
+  pages: string;
+  steps: readonly N[];
+  render(page: View, decoupled: Decoupled, step: Step<N>, how: How<State>): void;
+}): Slide {
+  return defineSlide({
+    title: o.title,
+    pages: o.pages,
+    steps: o.steps,
+    state: { knots: DECOUPLE_KNOTS },
+    layout: { columns: "even", dense: true },
+    build(scene) {
+      const page = view(scene, scene.set);
+      return ({ knots }, step, how) => {
+        page.field.show(knots, how.cause === "load");
+        const spline = splineFor(knots);
+        o.render(page, { knots, spline, run: decouple(spline) }, step, how);
+        page.describe(o.title, knots);
+      };
+    },
+  });
+}
+
 const knotText = (knots: readonly number[]) => `[${knots.map(formatFraction).join(", ")}]`;
 
 const PLAN = "What must be inserted";
 
-export const decoupling = defineSlide({
+export const decoupling = decouplingSlide({
   title: "Decoupling",
   pages: "25",
   steps: [PLAN],
-  state: { knots: DECOUPLE_KNOTS },
-  build({ root, set }) {
-    const view = layout(root, set);
-    return ({ knots }, step, how) => {
-      view.field.show(knots, how.cause === "load");
-      const spline = splineFor(knots);
-      const total = decouple(spline).steps.length;
-      view.fig.draw(spline);
-      view.insertion.draw(null, 0);
-      view.pieces([], false);
-      const p = plan(knots);
-      view.status.textContent = `${spline.points.length} control points, degree ${knots.degree}.`;
-      view.detail.textContent = step.before(PLAN)
-        ? `The knot vector ${knotText(knots.knots)}.`
-        : p.length === 0
-          ? "There is no interior knot: the spline is already one Bézier curve."
-          : `Raise ${p
-              .map((k) => `${formatFraction(k.value)} (now ${count(k.has, "time")}) ${count(k.more, "more time")}`)
-              .join(", ")}: ${count(total, "insertion")} in all.`;
-      view.describe("Decoupling", knots);
-    };
+  render(page, { knots, spline, run }, step) {
+    const total = run.steps.length;
+    page.fig.draw(spline);
+    page.insertion.draw(null, 0);
+    page.pieces([], false);
+    const p = plan(knots);
+    page.status.textContent = `${spline.points.length} control points, degree ${knots.degree}.`;
+    page.detail.textContent = step.before(PLAN)
+      ? `The knot vector ${knotText(knots.knots)}.`
+      : p.length === 0
+        ? "There is no interior knot: the spline is already one Bézier curve."
+        : `Raise ${p
+            .map((k) => `${formatFraction(k.value)} (now ${count(k.has, "time")}) ${count(k.more, "more time")}`)
+            .join(", ")}: ${count(total, "insertion")} in all.`;
   },
 });
 
@@ -137,63 +161,55 @@ const ONE_BY_ONE = ["The first insertion", "The second insertion", "The third in
 const REST = "Every remaining insertion";
 const APART = "The polygon falls apart";
 
-export const decouplingInsertions = defineSlide({
+export const decouplingInsertions = decouplingSlide({
   title: "Decoupling: the insertions",
   pages: "26",
   steps: [...ONE_BY_ONE, REST, APART],
-  state: { knots: DECOUPLE_KNOTS },
-  build({ root, set }) {
-    const view = layout(root, set);
-    return ({ knots }, step, how) => {
-      view.field.show(knots, how.cause === "load");
-      const spline = splineFor(knots);
-      const run = decouple(spline);
-      const total = run.steps.length;
-      const D = knots.degree;
-      // The insertion this step makes by itself (0 for the first), or -1 at the other steps.
-      const own = ONE_BY_ONE.findIndex((name) => step.is(name));
-      const made = step.before(ONE_BY_ONE[0]) ? 0 : own >= 0 ? Math.min(own + 1, total) : total;
-      // The polygon after each number of insertions, none made to all of them.
-      const polygons = [spline, ...run.steps.map((s) => s.spline)];
-      const shown = polygons[made]!;
-      const current = run.steps[own] ?? null;
-      const apart = step.from(APART);
-      // The curve is the spline's: no insertion changes it.
-      view.fig.curve.draw(spline);
-      view.fig.polygon.draw(xys(shown.points));
-      view.fig.show("polygon", current === null && !apart);
-      if (current === null) view.insertion.draw(null, 0);
-      else {
-        view.insertion.draw(
-          { before: xys(polygons[own]!.points), after: xys(current.spline.points), weights: current.weights },
-          how.ms,
-        );
-      }
-      view.pieces(apart ? run.segments.map((s, i) => ({ points: xys(s.points), i })) : [], false);
-      const single = ONE_BY_ONE.length;
-      const points = count(shown.points.length, "control point");
-      let said: string;
-      if (step.before(ONE_BY_ONE[0])) said = `${count(total, "insertion")} to make: one per step.`;
-      else if (current !== null) {
-        said =
-          `Insertion ${own + 1} of ${total}: ${formatFraction(current.t)} now occurs ` +
-          `${current.multiplicityAfter} times; ${points}.`;
-      } else if (own >= 0) {
-        said = `No insertion ${own + 1}: ${total === 0 ? "there is none to make" : `all ${total} are made`}.`;
-      } else if (step.is(REST)) {
-        said =
-          total > single
-            ? `The remaining ${count(total - single, "insertion")} at once: ${points}.`
-            : `Nothing remains: all ${count(total, "insertion")} are made.`;
-      } else {
-        said =
-          `Every interior knot has multiplicity ${D}: the polygon falls apart into ` +
-          `${count(run.segments.length, "Bézier polygon")} of ${D + 1} points each.`;
-      }
-      view.status.textContent = said;
-      view.detail.textContent = `Knot vector now ${knotText(shown.knots)}.`;
-      view.describe("Decoupling: the insertions", knots);
-    };
+  render(page, { knots, spline, run }, step, how) {
+    const total = run.steps.length;
+    const D = knots.degree;
+    // The insertion this step makes by itself (0 for the first), or -1 at the other steps.
+    const own = ONE_BY_ONE.findIndex((name) => step.is(name));
+    const made = step.before(ONE_BY_ONE[0]) ? 0 : own >= 0 ? Math.min(own + 1, total) : total;
+    // The polygon after each number of insertions, none made to all of them.
+    const polygons = [spline, ...run.steps.map((s) => s.spline)];
+    const shown = polygons[made]!;
+    const current = run.steps[own] ?? null;
+    const apart = step.from(APART);
+    // The curve is the spline's: no insertion changes it.
+    page.fig.curve.draw(spline);
+    page.fig.polygon.draw(xys(shown.points));
+    page.fig.show("polygon", current === null && !apart);
+    if (current === null) page.insertion.draw(null, 0);
+    else {
+      page.insertion.draw(
+        { before: xys(polygons[own]!.points), after: xys(current.spline.points), weights: current.weights },
+        how.ms,
+      );
+    }
+    page.pieces(apart ? run.segments.map((s, i) => ({ points: xys(s.points), i })) : [], false);
+    const single = ONE_BY_ONE.length;
+    const points = count(shown.points.length, "control point");
+    let said: string;
+    if (step.before(ONE_BY_ONE[0])) said = `${count(total, "insertion")} to make: one per step.`;
+    else if (current !== null) {
+      said =
+        `Insertion ${own + 1} of ${total}: ${formatFraction(current.t)} now occurs ` +
+        `${current.multiplicityAfter} times; ${points}.`;
+    } else if (own >= 0) {
+      said = `No insertion ${own + 1}: ${total === 0 ? "there is none to make" : `all ${total} are made`}.`;
+    } else if (step.is(REST)) {
+      said =
+        total > single
+          ? `The remaining ${count(total - single, "insertion")} at once: ${points}.`
+          : `Nothing remains: all ${count(total, "insertion")} are made.`;
+    } else {
+      said =
+        `Every interior knot has multiplicity ${D}: the polygon falls apart into ` +
+        `${count(run.segments.length, "Bézier polygon")} of ${D + 1} points each.`;
+    }
+    page.status.textContent = said;
+    page.detail.textContent = `Knot vector now ${knotText(shown.knots)}.`;
   },
 });
 
@@ -201,36 +217,28 @@ const PIECES = "The pieces";
 const PULL = "Pull them apart";
 const EACH = "Each is a Bézier curve";
 
-export const decouplingPieces = defineSlide({
+export const decouplingPieces = decouplingSlide({
   title: "Decoupling: the Bézier pieces",
   pages: "27",
   steps: [PIECES, PULL, EACH],
-  state: { knots: DECOUPLE_KNOTS },
-  build({ root, set }) {
-    const view = layout(root, set);
-    return ({ knots }, step, how) => {
-      view.field.show(knots, how.cause === "load");
-      const spline = splineFor(knots);
-      const run = decouple(spline);
-      // The pieces, each in its colour; pulled apart around the middle.
-      const spread = step.from(PULL) ? 0.45 : 0;
-      const mid = (run.segments.length - 1) / 2;
-      view.fig.draw(spline, { visible: { polygon: false, curve: step.before(PULL) } });
-      view.insertion.draw(null, 0);
-      view.pieces(
-        run.segments.map((s, i) => ({ points: xys(s.points).map(([x, y]): XY => [x + (i - mid) * spread, y]), i })),
-        step.from(EACH),
-      );
-      const worst = checkPieces(spline);
-      const intervals = run.segments.map((s) => `[${formatFraction(s.interval[0])}, ${formatFraction(s.interval[1])}]`);
-      view.status.textContent = step.before(PIECES)
-        ? "The decoupled polygon."
-        : `${count(run.segments.length, "Bézier piece")} of degree ${knots.degree}, on ${intervals.join(", ")}.`;
-      view.detail.textContent = step.from(EACH)
-        ? `Each piece, drawn by de Casteljau on its own ${knots.degree + 1} points, is the B-spline on its ` +
-          `interval: at ${CHECKS_PER_PIECE} points per piece the two are ${agreement(worst)}.`
-        : "";
-      view.describe("Decoupling: the Bézier pieces", knots);
-    };
+  render(page, { knots, spline, run }, step) {
+    // The pieces, each in its colour; pulled apart around the middle.
+    const spread = step.from(PULL) ? 0.45 : 0;
+    const mid = (run.segments.length - 1) / 2;
+    page.fig.draw(spline, { visible: { polygon: false, curve: step.before(PULL) } });
+    page.insertion.draw(null, 0);
+    page.pieces(
+      run.segments.map((s, i) => ({ points: xys(s.points).map(([x, y]): XY => [x + (i - mid) * spread, y]), i })),
+      step.from(EACH),
+    );
+    const worst = checkPieces(spline);
+    const intervals = run.segments.map((s) => `[${formatFraction(s.interval[0])}, ${formatFraction(s.interval[1])}]`);
+    page.status.textContent = step.before(PIECES)
+      ? "The decoupled polygon."
+      : `${count(run.segments.length, "Bézier piece")} of degree ${knots.degree}, on ${intervals.join(", ")}.`;
+    page.detail.textContent = step.from(EACH)
+      ? `Each piece, drawn by de Casteljau on its own ${knots.degree + 1} points, is the B-spline on its ` +
+        `interval: at ${CHECKS_PER_PIECE} points per piece the two are ${agreement(worst)}.`
+      : "";
   },
 });

@@ -1,5 +1,5 @@
 import { defineSlide } from "../deck/slide.js";
-import { para } from "./layout.js";
+import { block, para } from "./layout.js";
 
 /** The lecture's list of what it left out, each with where the deck goes further (or that it does not). */
 export const wrapUp = defineSlide({
@@ -32,15 +32,15 @@ export const wrapUp = defineSlide({
           `${a("Basis Functions: any knot vector", "the next page")} those of any knot vector you type.`,
       ],
     ];
-    const list = document.createElement("ul");
-    list.className = "wrap-list";
-    list.innerHTML = items.map(([what, where]) => `<li><strong>${what}</strong> ${where}</li>`).join("");
-    root.append(list);
+    block(root, "ul", { className: "wrap-list" }).innerHTML = items
+      .map(([what, where]) => `<li><strong>${what}</strong> ${where}</li>`)
+      .join("");
     para(
       root,
       "Every figure of this deck is drawn by one small spline kernel; press O for the contents, " +
         "or Home to start again.",
-    ).classList.add("caption");
+      { className: "caption" },
+    );
     return () => {};
   },
 });

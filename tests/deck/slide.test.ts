@@ -1,4 +1,4 @@
-import { describe, expect, it } from "vitest";
+import { afterEach, describe, expect, it, vi } from "vitest";
 import { knotVector, number, points } from "../../src/deck/codecs.js";
 import { defineSlide, type SlideEnv } from "../../src/deck/slide.js";
 
@@ -61,16 +61,14 @@ describe("a declared slide", () => {
     expect(set({ t: 9 })).toBe("must be a number from 0 to 4.");
     expect(renders.at(-1)!.t).toBe(3);
   });
-  it("restores a link (what it leaves out is the default) and keeps what it refuses as it was", () => {
+  it("restores a link (what it leaves out is the default); a link with a refused value changes nothing", () => {
     const { view, renders } = demo();
-    expect(view.restore(new URLSearchParams("t=1/2&p=1.5,0.5"))).toBeNull();
+    expect(view.restore(new URLSearchParams("t=1/2&p=1.5,0.5"))).toEqual([]);
     view.show(0, false);
     expect(renders.at(-1)).toMatchObject({ t: 0.5, cause: "load" });
     expect(view.params()).toEqual({ t: "1/2", p: "1.5,0.5" });
-    expect(view.restore(new URLSearchParams("t=oops"))).toBe(
-      'T in this link ("oops") is not a number. The slide keeps what it showed.',
-    );
-    expect(view.params()).toEqual({ t: "1/2" });
+    expect(view.restore(new URLSearchParams("t=oops&p=1,1"))).toEqual(['T in this link ("oops") is not a number.']);
+    expect(view.params()).toEqual({ t: "1/2", p: "1.5,0.5" });
     expect(view.isDefault()).toBe(false);
     view.reset();
     expect([view.isDefault(), view.params()]).toEqual([true, {}]);
@@ -88,5 +86,91 @@ describe("a declared slide", () => {
         build: () => () => undefined,
       }),
     ).toThrow('The slide "Twice" uses the link key "degree" twice.');
+  });
+});
+
+/** Just enough of the DOM for a slide's layout: elements with a class and children. */
+class FakeElement {
+  className = "";
+  readonly children: FakeElement[] = [];
+  readonly classList = { add: (c: string) => (this.className = this.className === "" ? c : `${this.className} ${c}`) };
+  constructor(readonly tagName: string) {}
+  append(...elements: FakeElement[]): void {
+    this.children.push(...elements);
+  }
+  querySelectorAll(): FakeElement[] {
+    return [];
+  }
+}
+
+describe("a declared slide's layout", () => {
+  afterEach(() => vi.unstubAllGlobals());
+  const mount = (def: Parameters<typeof defineSlide>[0], log: string[] = []) => {
+    vi.stubGlobal("document", { createElement: (tag: string) => new FakeElement(tag) });
+    const body = new FakeElement("div");
+    const view = defineSlide(def).mount(body as unknown as HTMLElement, {
+      ...env(log),
+      replay: () => log.push("replay"),
+    });
+    return { body, view };
+  };
+
+  it("is made before build: the columns it declares, as scene.text and scene.figure, and dense", () => {
+    let seen: { text: unknown; figure: unknown } | null = null;
+    const { body } = mount({
+      title: "Laid out",
+      pages: "0",
+      steps: [],
+      layout: { columns: "figure", dense: true },
+      build({ text, figure }) {
+        seen = { text, figure };
+        return () => undefined;
+      },
+    });
+    expect(body.className).toBe("dense");
+    expect(body.children.map((c) => c.className)).toEqual(["columns columns-figure"]);
+    const [text, figure] = body.children[0]!.children;
+    expect([text!.className, figure!.className]).toEqual(["column-text", "column-figure"]);
+    expect(seen).toEqual({ text, figure });
+  });
+  it("has no columns it does not declare: asking for one throws, and the body is left as it is", () => {
+    let body: FakeElement | null = null;
+    expect(() => {
+      body = mount({
+        title: "Plain",
+        pages: "0",
+        steps: [],
+        build:
+          ({ figure }) =>
+          () =>
+            figure.append(),
+      }).body;
+    }).toThrow('The slide "Plain" declares no columns: it has no figure column.');
+    expect(body).toBeNull();
+    const plain = mount({ title: "Plain", pages: "0", steps: [], build: () => () => undefined }).body;
+    expect([plain.className, plain.children]).toEqual(["", []]);
+  });
+  it("setAndReplay replays the steps after a change that is taken, and not after a refusal", () => {
+    const log: string[] = [];
+    let scene: { setAndReplay: (patch: { t?: number }) => string | null } | null = null;
+    const { view } = mount(
+      {
+        title: "Replayed",
+        pages: "0",
+        steps: ["One"],
+        state: { t: number({ what: "t", initial: 1, min: 0, max: 4 }) },
+        build(s) {
+          scene = s;
+          return () => undefined;
+        },
+      },
+      log,
+    );
+    view.show(1, false);
+    expect(scene!.setAndReplay({ t: 3 })).toBeNull();
+    expect(log).toEqual(["link", "replay"]);
+    expect(scene!.setAndReplay({ t: 9 })).toBe("must be a number from 0 to 4.");
+    expect(log).toEqual(["link", "replay"]);
+    expect(view.params()).toEqual({ t: "3" });
   });
 });
