@@ -2,7 +2,9 @@ import "katex/dist/katex.min.css";
 import "./styles/deck.css";
 import { createDeck } from "./deck/deck.js";
 import { connectEmbed } from "./deck/embed.js";
-import { buildPrint } from "./deck/print.js";
+import { buildNotesPrint, buildPrint } from "./deck/print.js";
+import { createPresenter } from "./deck/presenter.js";
+import { twoScreens } from "./deck/twoScreens.js";
 import { slides } from "./slides/index.js";
 
 const query = new URLSearchParams(location.search);
@@ -25,9 +27,13 @@ function onlyParam(): { only: number | null; problem: string | null } {
 if (query.has("print")) {
   document.documentElement.classList.add("print-mode");
   app.remove();
-  const pages = buildPrint(printRoot, slides);
+  // ?print=notes: one page per slide, at its last step, with its speaker notes.
+  const pages = query.get("print") === "notes" ? buildNotesPrint(printRoot, slides) : buildPrint(printRoot, slides);
   printRoot.dataset.pages = String(pages);
   printRoot.dataset.ready = "true";
+} else if (query.has("presenter") && !query.has("embed")) {
+  // The presenter view, for the lecturer's own screen (S in the deck opens it).
+  createPresenter(app, slides);
 } else {
   const { only, problem } = onlyParam();
   if (only !== null && !/^#\/\d+/.test(location.hash))
@@ -35,6 +41,8 @@ if (query.has("print")) {
   const deck = createDeck(app, slides, { embed: query.has("embed"), only });
   if (problem !== null) deck.message(problem);
   connectEmbed(deck);
+  // The audience's window follows the presenter's (a deck embedded in a page, or one slide, stands alone).
+  if (!query.has("embed") && only === null) twoScreens(deck, { role: "audience", blankOver: app });
   // Printing from the browser's menu prints every slide and step, not the one on screen.
   window.addEventListener("beforeprint", () => {
     if (printRoot.dataset.ready !== "true") {

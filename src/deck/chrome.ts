@@ -1,9 +1,11 @@
 /**
  * The deck's chrome: the lecture's bar (title, contents, N / M, Go Back, Full Screen, help), its
- * dialogs (contents with a filter, go to, keys), the message toast and the screen-reader
- * announcer. It shows what it is told and reports what the reader asks for; it decides nothing.
+ * dialogs (the overview of every slide with a filter, go to, keys), the message toast and the
+ * screen-reader announcer. It shows what it is told and reports what the reader asks for; it decides nothing.
  */
 import { KEY_HELP } from "./keys.js";
+import { createOverview } from "./overview.js";
+import type { Slide } from "./slide.js";
 
 export interface ChromeActions {
   goTo(slide: number): void;
@@ -11,6 +13,8 @@ export interface ChromeActions {
   previous(): void;
   back(): void;
   fullscreen(): void;
+  /** The edits the reader made on slide n, for its thumbnail in the overview. */
+  params(slide: number): Record<string, string>;
 }
 
 export interface Chrome {
@@ -32,17 +36,13 @@ export interface Chrome {
 
 const MESSAGE_MS = 7000;
 
-export function createChrome(
-  host: HTMLElement,
-  slides: readonly { title: string; steps: readonly string[] }[],
-  on: ChromeActions,
-): Chrome {
+export function createChrome(host: HTMLElement, slides: readonly Slide[], on: ChromeActions): Chrome {
   const total = slides.length;
   const keys = KEY_HELP.map(([k, v]) => `<tr><th scope="row"><kbd>${k}</kbd></th><td>${v}</td></tr>`).join("");
   host.innerHTML = `
     <header class="bar" role="navigation" aria-label="Deck">
       <button type="button" class="nav-title" title="Title page">B-Splines</button>
-      <button type="button" class="nav-contents" aria-haspopup="dialog" title="Contents (O)">Contents</button>
+      <button type="button" class="nav-contents" aria-haspopup="dialog" title="All slides (O)">Contents</button>
       <button type="button" class="nav-previous" aria-label="Previous (←)">◀</button>
       <span class="nav-page" aria-live="off"></span>
       <button type="button" class="nav-next" aria-label="Next (→)">▶</button>
@@ -53,13 +53,6 @@ export function createChrome(
     <main class="viewport"><div class="stage"></div></main>
     <div class="announcer visually-hidden" aria-live="polite" aria-atomic="true"></div>
     <div class="toast" role="alert" hidden></div>
-    <dialog class="contents-dialog" aria-labelledby="contents-title">
-      <h2 id="contents-title">Contents</h2>
-      <label class="contents-hint" for="contents-filter">Type to filter, Enter to go</label>
-      <input id="contents-filter" type="search" autocomplete="off">
-      <ol class="contents-list"></ol>
-      <button type="button" class="dialog-close">Close</button>
-    </dialog>
     <dialog class="help-dialog" aria-labelledby="help-title">
       <h2 id="help-title">Keys</h2>
       <table class="help-keys"><tbody>${keys}</tbody></table>
@@ -77,45 +70,15 @@ export function createChrome(
       </form>
     </dialog>`;
   const $ = <T extends Element>(sel: string) => host.querySelector<T>(sel)!;
-  const contents = $<HTMLDialogElement>(".contents-dialog");
   const help = $<HTMLDialogElement>(".help-dialog");
   const gotoDialog = $<HTMLDialogElement>(".goto-dialog");
   const gotoInput = $<HTMLInputElement>("#goto-number");
   const gotoMessage = $<HTMLParagraphElement>(".goto-message");
   const toast = $<HTMLDivElement>(".toast");
   const announcer = $<HTMLDivElement>(".announcer");
-  const list = $<HTMLOListElement>(".contents-list");
-  const filter = $<HTMLInputElement>("#contents-filter");
   let current = 1;
-
-  slides.forEach(({ title, steps }, i) => {
-    const li = document.createElement("li");
-    const b = document.createElement("button");
-    b.type = "button";
-    b.textContent = title;
-    b.dataset.slide = String(i + 1);
-    b.dataset.steps = String(steps.length);
-    b.addEventListener("click", () => {
-      contents.close();
-      on.goTo(i + 1);
-    });
-    li.append(b);
-    list.append(li);
-  });
-  const items = () => [...list.querySelectorAll<HTMLButtonElement>("button")];
-  filter.addEventListener("input", () => {
-    const q = filter.value.trim().toLowerCase();
-    for (const b of items()) {
-      b.closest("li")!.hidden = q !== "" && !b.textContent.toLowerCase().includes(q) && b.dataset.slide !== q;
-    }
-  });
-  filter.addEventListener("keydown", (e) => {
-    if (e.key !== "Enter") return;
-    e.preventDefault();
-    items()
-      .find((b) => !b.closest("li")!.hidden)
-      ?.click();
-  });
+  const overview = createOverview(host, slides, { goTo: (n) => on.goTo(n), params: (n) => on.params(n) });
+  const contents = overview.dialog;
   host.querySelectorAll<HTMLButtonElement>(".dialog-close").forEach((b) => {
     b.addEventListener("click", () => b.closest("dialog")!.close());
   });
@@ -160,16 +123,7 @@ export function createChrome(
       // A fresh text node each time, so that the same words are announced again.
       requestAnimationFrame(() => (announcer.textContent = text));
     },
-    openContents() {
-      filter.value = "";
-      filter.dispatchEvent(new Event("input"));
-      contents.showModal();
-      for (const b of items()) {
-        if (b.dataset.slide === String(current)) b.setAttribute("aria-current", "page");
-        else b.removeAttribute("aria-current");
-      }
-      filter.focus();
-    },
+    openContents: () => overview.open(current),
     openGoto() {
       gotoInput.value = "";
       gotoMessage.textContent = "";

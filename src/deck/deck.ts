@@ -5,6 +5,7 @@
  */
 import { createChrome } from "./chrome.js";
 import { locationController } from "./history.js";
+import { createInk } from "./ink.js";
 import { bindKeys, bindSwipe } from "./input.js";
 import type { DeckAction } from "./keys.js";
 import { formatHash, parseHash } from "./location.js";
@@ -36,7 +37,18 @@ export interface Deck {
   position(): DeckPosition;
   onChange(listener: (p: DeckPosition) => void): void;
   message(text: string): void;
+  /** The address of the position now (slide, step, edits), or of `slide` at `step` with that slide's edits. */
+  address(slide?: number, step?: number): string;
+  /** Goes where an address from the other window says, as a link would (a step of this slide tweens). */
+  apply(hash: string): void;
+  /** Told the address each time the deck writes it: a step, a slide, an edit. */
+  onAddress(listener: (hash: string) => void): void;
+  /** What S, B . and W do (the two-screen set-up, twoScreens.ts); without a handler, nothing. */
+  onScreenKey(action: ScreenKey, handler: () => void): void;
 }
+
+/** The keys of the two-screen set-up: the presenter view, a black or a white screen. */
+export type ScreenKey = "presenter" | "black" | "white";
 
 interface Mounted {
   section: HTMLElement;
@@ -64,9 +76,22 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     previous: () => go(previousMove(at, shape)),
     back: () => goBack(),
     fullscreen: () => toggleFullscreen(),
+    params: (slide) => mounted[slide - 1]?.view.params() ?? {},
   });
-  const location_ = locationController(visit);
+  const addressListeners: ((hash: string) => void)[] = [];
+  const screenKeys = new Map<ScreenKey, () => void>();
+  const written = locationController(visit);
+  const location_: typeof written = {
+    ...written,
+    write(hash, mode) {
+      written.write(hash, mode);
+      for (const l of addressListeners) l(hash);
+    },
+  };
   fitStage(host, chrome.viewport, chrome.stage);
+  // The pen and the laser, mirrored to the deck's other windows (not from an embedded deck or one slide alone).
+  const mirror = !options.embed && options.only === null;
+  const ink = createInk(chrome.stage, chrome.viewport, { mirror, announce: (t) => chrome.announce(t) });
   bindKeys({ blocked: () => chrome.dialogOpen(), act });
   bindSwipe(chrome.viewport, { next: () => go(nextMove(at, shape)), previous: () => go(previousMove(at, shape)) });
 
@@ -152,6 +177,7 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     chrome.update(p.slide, visited.length > 0);
     host.dataset.slide = String(p.slide);
     host.dataset.step = String(p.step);
+    ink.at(`${p.slide}/${p.step}`);
     shown = true;
     const position_ = position();
     for (const l of listeners) l(position_);
@@ -250,6 +276,7 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
         return toggleFullscreen();
       case "contents":
       case "close":
+        if (action === "close" && ink.active()) return ink.off();
         if (options.only === null) chrome.openContents();
         return;
       case "goto":
@@ -257,6 +284,16 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
         return;
       case "help":
         return chrome.openHelp();
+      case "laser":
+        return ink.toggleLaser();
+      case "pen":
+        return ink.togglePen();
+      case "clear":
+        return ink.clear();
+      case "presenter":
+      case "black":
+      case "white":
+        return screenKeys.get(action)?.();
     }
   }
 
@@ -273,5 +310,16 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     position,
     onChange: (l) => listeners.push(l),
     message: (text) => chrome.message(text),
+    address: (slide = at.slide, step = at.step) =>
+      formatHash(slide, step, (slide === at.slide ? mount(slide - 1) : mounted[slide - 1])?.view.params() ?? {}),
+    apply(hash) {
+      // Only the step differs: step there, with its tween, as the other window did.
+      const parsed = parseHash(hash, shape.steps);
+      const step = parsed.ok && parsed.location.slide === at.slide ? parsed.location.step : null;
+      if (step !== null && hashOf({ slide: at.slide, step }) === hash) go(moveTo(at, shape, at.slide, step));
+      else visit(hash);
+    },
+    onAddress: (l) => addressListeners.push(l),
+    onScreenKey: (action, handler) => screenKeys.set(action, handler),
   };
 }

@@ -1,5 +1,23 @@
 /** The deck's keys, as reveal.js and Slidev users expect them. Pure: no DOM. */
-export type DeckAction = "next" | "previous" | "first" | "last" | "fullscreen" | "contents" | "close" | "goto" | "help";
+export type DeckAction =
+  | "next"
+  | "previous"
+  | "first"
+  | "last"
+  | "fullscreen"
+  | "contents"
+  | "close"
+  | "goto"
+  | "help"
+  /** S: the presenter view in a second window. */
+  | "presenter"
+  /** B or . (a clicker's "blank" key): a black screen; W: a white one. Any key returns. */
+  | "black"
+  | "white"
+  /** L: the laser pointer; D: the pen; C: clear the pen's drawing on this step. */
+  | "laser"
+  | "pen"
+  | "clear";
 
 export interface KeyLike {
   key: string;
@@ -43,6 +61,25 @@ export function actionOf(e: KeyLike): DeckAction | null {
       return "goto";
     case "?":
       return "help";
+    case "s":
+    case "S":
+      return "presenter";
+    case "b":
+    case "B":
+    case ".":
+      return "black";
+    case "w":
+    case "W":
+      return "white";
+    case "l":
+    case "L":
+      return "laser";
+    case "d":
+    case "D":
+      return "pen";
+    case "c":
+    case "C":
+      return "clear";
     default:
       return null;
   }
@@ -53,10 +90,13 @@ export const KEY_HELP: readonly [string, string][] = [
   ["→  Space  Page Down  N", "next step, then next slide"],
   ["←  Shift+Space  Page Up  P", "previous step, then previous slide"],
   ["Home  End", "first, last slide"],
-  ["O", "contents (type to filter, Enter to go)"],
+  ["O", "all the slides, as a grid (arrows and Enter to go, type to filter)"],
   ["G", "go to a slide by number"],
   ["F", "full screen"],
-  ["Esc", "close what is open; contents otherwise"],
+  ["Esc", "close what is open, put the pen or laser away; else all the slides"],
   ["?", "this help"],
+  ["S", "presenter view, in a second window"],
+  ["B  .  W", "black or white screen; any key returns"],
+  ["L  D  C", "laser pointer, pen, clear the drawing"],
   ["Tab, then arrows", "move a control point (Shift: bigger moves)"],
 ];

@@ -1,4 +1,30 @@
+import { prose } from "../figures/math.js";
 import type { Slide, SlideEnv } from "./slide.js";
+
+/** What a printed slide asks of the deck: nothing moves, nothing is written to the address. */
+const PRINT_ENV: SlideEnv = {
+  duration: () => 0,
+  stateChanged: () => undefined,
+  announce: () => undefined,
+  linkTo: () => "#",
+  replay: () => undefined,
+};
+
+/**
+ * A slide's section (title and an empty body), and how to show it at `step`: built afresh, without
+ * motion. Show it once the section is in the page, so that its figures are laid out.
+ */
+function printedSlide(spec: Slide, step: number, className: string): { section: HTMLElement; show: () => void } {
+  const section = document.createElement("section");
+  section.className = className;
+  const h = document.createElement("h2");
+  h.className = "slide-title";
+  h.textContent = spec.title;
+  const body = document.createElement("div");
+  body.className = "slide-body";
+  section.append(h, body);
+  return { section, show: () => spec.mount(body, PRINT_ENV).show(step, false) };
+}
 
 /**
  * The printed deck: one page per slide, and one per step of an animated slide (step 0 to the
@@ -10,34 +36,103 @@ export function buildPrint(container: HTMLElement, slides: readonly Slide[]): nu
   let pages = 0;
   slides.forEach((spec, i) => {
     for (let step = 0; step <= spec.steps.length; step++) {
-      const page = document.createElement("section");
-      page.className = "slide print-page";
+      const { section: page, show } = printedSlide(spec, step, "slide print-page");
       page.setAttribute(
         "aria-label",
         `${spec.title}${spec.steps.length > 0 ? `, step ${step} of ${spec.steps.length}` : ""}`,
       );
-      const h = document.createElement("h2");
-      h.className = "slide-title";
-      h.textContent = spec.title;
-      const body = document.createElement("div");
-      body.className = "slide-body";
       const foot = document.createElement("footer");
       foot.className = "print-footer";
       const name = step > 0 ? `: ${spec.steps[step - 1]}` : "";
       const where = spec.steps.length > 0 ? ` · step ${step} of ${spec.steps.length}${name}` : "";
       foot.textContent = `${i + 1} / ${slides.length}${where}`;
-      page.append(h, body, foot);
+      page.append(foot);
       container.append(page);
-      const env: SlideEnv = {
-        duration: () => 0,
-        stateChanged: () => undefined,
-        announce: () => undefined,
-        linkTo: () => "#",
-        replay: () => undefined,
-      };
-      spec.mount(body, env).show(step, false);
+      show();
       pages++;
     }
   });
   return pages;
+}
+
+/** A slide's notes as paragraphs: split at blank lines, each paragraph's line breaks and indents made spaces. */
+export function noteParagraphs(notes: string): string[] {
+  return notes
+    .split(/\n[ \t]*\n/)
+    .map((p) => p.replace(/\s+/g, " ").trim())
+    .filter((p) => p !== "");
+}
+
+/** The notes' largest and smallest type, in pixels: long notes are set smaller until they fit their column. */
+const NOTES_TYPE = { largest: 16, smallest: 12.5 };
+
+/**
+ * The printed speaker notes (?print=notes): one page per slide, the slide at its last step scaled
+ * down on the left, the steps it walks through below it, and its notes in a column on the right.
+ */
+export function buildNotesPrint(container: HTMLElement, slides: readonly Slide[]): number {
+  container.replaceChildren();
+  const texts: HTMLElement[] = [];
+  slides.forEach((spec, i) => {
+    const last = spec.steps.length;
+    const page = document.createElement("section");
+    page.className = "print-page notes-page";
+    page.setAttribute("aria-label", `Slide ${i + 1} of ${slides.length}, ${spec.title}, with its notes`);
+
+    const side = document.createElement("div");
+    side.className = "notes-left";
+    const frame = document.createElement("div");
+    frame.className = "notes-slide-frame";
+    const { section: slide, show } = printedSlide(spec, last, "slide notes-slide");
+    slide.setAttribute("aria-label", `${spec.title}${last > 0 ? `, at its last step, ${last} of ${last}` : ""}`);
+    frame.append(slide);
+    const where = document.createElement("p");
+    where.className = "notes-where";
+    const at = last > 0 ? ` · shown at its last step, ${last} of ${last}` : "";
+    where.textContent = `Slide ${i + 1} of ${slides.length} · the lecture's page ${spec.pages}${at}`;
+    side.append(frame, where);
+    if (last > 0) {
+      const steps = document.createElement("ol");
+      steps.className = "notes-steps";
+      steps.setAttribute("aria-label", "Its steps");
+      for (const name of spec.steps) {
+        const li = document.createElement("li");
+        li.textContent = name;
+        steps.append(li);
+      }
+      side.append(steps);
+    } else {
+      const none = document.createElement("p");
+      none.className = "notes-steps";
+      none.textContent = "No steps.";
+      side.append(none);
+    }
+
+    const column = document.createElement("div");
+    column.className = "notes-column";
+    const heading = document.createElement("h3");
+    heading.className = "notes-heading";
+    heading.textContent = `Notes: ${spec.title}`;
+    const text = document.createElement("div");
+    text.className = "notes-text";
+    for (const p of noteParagraphs(spec.notes)) text.append(prose(p));
+    column.append(heading, text);
+
+    page.append(side, column);
+    container.append(page);
+    show();
+    texts.push(text);
+    fit(text);
+  });
+  // The formulas' fonts change the notes' height a little once they have loaded: fit again then.
+  void document.fonts.ready.then(() => texts.forEach(fit));
+  return slides.length;
+}
+
+/** Sets the notes smaller, half a pixel at a time, until they fit their column (or the smallest size is reached). */
+function fit(text: HTMLElement): void {
+  for (let size = NOTES_TYPE.largest; size >= NOTES_TYPE.smallest; size -= 0.5) {
+    text.style.fontSize = `${size}px`;
+    if (text.scrollHeight <= text.clientHeight) return;
+  }
 }

@@ -80,6 +80,12 @@ export interface SlideDefinition<S extends Schema, N extends string> {
   state?: S;
   /** How the body is laid out before build. */
   layout?: Layout;
+  /**
+   * Speaker notes, for whoever teaches this lecture: what the slide shows, what to say while
+   * stepping, the question to ask the room and the misconception it answers. Paragraphs are
+   * separated by blank lines; $...$ is TeX.
+   */
+  notes: string;
   build(scene: Scene<S, N>): Render<S, N>;
 }
 
@@ -98,6 +104,8 @@ export interface Slide {
   readonly steps: readonly string[];
   /** The slide has state a reader can edit (it gets a Reset). */
   readonly editable: boolean;
+  /** Speaker notes (see SlideDefinition.notes). */
+  readonly notes: string;
   mount(root: HTMLElement, env: SlideEnv): MountedSlide;
 }
 
@@ -175,6 +183,7 @@ export function defineSlide<S extends Schema = Record<never, never>, const N ext
     title: def.title,
     pages: def.pages,
     steps: def.steps,
+    notes: def.notes.trim(),
     editable: keys.length > 0,
     mount(root, env) {
       let state = initial();

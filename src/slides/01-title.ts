@@ -21,6 +21,23 @@ const DEFAULT: readonly XY[] = [
 export const title = defineSlide({
   title: "B-Splines",
   pages: "1",
+  notes: `
+    The title page, and already the whole lecture in one picture: a cubic B-spline on the knot vector
+    [0,0,0,1,2,3,4,4,4] with its 7 control points. The axis under the curve shows the knots, one dot per occurrence.
+    There are no steps; the room can drag any point.
+
+    Drag the second point slowly and let the room watch: only the left part of the curve follows, the part over
+    [0, 2]. Then drag the middle one, the 4th: it pulls on the whole curve. Say that by the end of the hour they
+    will know why, how to count the 7 points from the knot vector, and how to evaluate the curve by inserting
+    knots.
+
+    Ask the room: if I drag one point, does the whole curve move? Answer: it depends on the point and the knots.
+    The 2nd point acts on [0, 2] only, the 1st on [0, 1]; a single Bézier curve would move everywhere, and that is
+    the issue of the next page.
+
+    Misconception: the curve is not a smooth line drawn through the points. It passes through the first and the
+    last control point only; the others pull on it from a distance.
+  `,
   steps: [],
   state: {
     p: planePoints(DEFAULT),

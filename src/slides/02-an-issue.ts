@@ -63,6 +63,22 @@ function nextPoint(ps: readonly XY[]): XY {
 export const anIssue = defineSlide({
   title: "An Issue",
   pages: "2",
+  notes: `
+    One Bézier curve for a long wiggly shape: 11 control points, so degree $n = 10$. Points can be added (button
+    or a click on the figure) and removed.
+
+    Steps: "Option 1: one Bézier curve" draws the curve. "de Casteljau at one point" shows every level of the
+    construction at $s = 1/2$: the caption says $n(n+1)/2 = 55$ interpolations per point, 11,055 for the 201
+    points drawn. "The cost grows as the square" adds the bar chart, 2 to 24 control points. "Every point pulls
+    on the whole curve" moves the middle point; the dashed curve is where the curve was.
+
+    Ask the room: from 12 to 24 control points, how much more work per point? Answer: 66 against 276 interpolations
+    per point (the caption gives them as you add points), about four times: double the points, four times the work.
+
+    Misconception: "more control points give more local control". Not in one Bézier curve: every basis function
+    is positive on the whole open interval, so moving any point moves almost every point of the curve. Cost and
+    locality together motivate piecewise curves.
+  `,
   steps: [
     "Option 1: one Bézier curve",
     "de Casteljau at one point",

@@ -59,6 +59,23 @@ const tangents = (ps: readonly XY[], j: number) => ({
 export const option2 = defineSlide({
   title: "Option 2",
   pages: "3-4",
+  notes: `
+    Three cubic Bézier pieces joined end to end at $p_1, \\ldots, p_4$: 10 control points, the junctions dark
+    and labelled.
+
+    Steps: "C⁰: shared end points": the last point of $C_1$ is the first of $C_2$, one dot, so dragging can
+    never break $C^0$. "The tangents at each junction" draws each piece's end and start tangent (at a third of
+    their length). "C¹ needs collinear neighbours, in proportion" adds the verdicts: in the starting picture, at
+    $p_2$ the tangents agree ($C^1$), at $p_3$ they point different ways (only $C^0$). The button "Make C¹ at
+    p3" mirrors the point before $p_3$ through it.
+
+    Ask the room: if the two neighbours of $p_3$ are on one line with it but at different distances, is the join
+    $C^1$? Answer: no. The tangents point the same way but differ in length: that is $G^1$, and the slide says
+    so.
+
+    Misconception: "looks smooth" is not $C^1$. And once $C^1$ is imposed, the pieces are no longer independent:
+    moving one point forces its mirror. B-splines build this in.
+  `,
   steps: ["C⁰: shared end points", "The tangents at each junction", "C¹ needs collinear neighbours, in proportion"],
   state: {
     p: planePoints(DEFAULT),

@@ -11,6 +11,22 @@ const Y: [number, number] = [-0.5, 3.5];
 export const piecewisePolynomials = defineSlide({
   title: "Piece-wise Polynomials",
   pages: "4",
+  notes: `
+    The definition: fix a degree $D$ and breakpoints $\\alpha_1 < \\ldots < \\alpha_k$; $f$ is a piece-wise
+    polynomial if it equals a polynomial $p_i$ of degree at most $D$ on each $[\\alpha_i, \\alpha_{i+1}]$. The
+    figure is one such $f$ with $D = 3$ and $k = 4$: $\\alpha = (0, 1, 2, 3)$, so 3 cubics, each in its own
+    colour.
+
+    Steps: "The breakpoints" marks the $\\alpha_i$ on the axis. "One polynomial on each interval" draws $f$ and
+    its control values; the room can drag them and the pieces stay pieces.
+
+    Ask the room: with $k$ breakpoints, how many polynomials are there, and can $f$ jump at $\\alpha_2$? Answer:
+    $k - 1$ polynomials. And no jump: the intervals are closed, so $p_1(\\alpha_2) = f(\\alpha_2) =
+    p_2(\\alpha_2)$; the definition already forces continuity.
+
+    Misconception: "degree at most $D$" is per piece; $f$ itself is not a polynomial of degree $D$. Also, the
+    breakpoints are chosen first and the polynomials second: the data of the space are $D$ and the $\\alpha_i$.
+  `,
   steps: ["The breakpoints", "One polynomial on each interval"],
   state: {
     v: controlValues(PIECEWISE_VALUES, Y),

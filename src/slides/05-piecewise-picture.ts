@@ -31,6 +31,23 @@ const agree = (l: { left: number; right: number }) =>
 export const piecewisePicture = defineSlide({
   title: "Piece-wise Polynomials: the picture",
   pages: "5",
+  notes: `
+    The lecture's picture: the same $f$ as on the previous page, with $f'$ and $f''$ in panels below it, each
+    piece in its colour.
+
+    Steps: "f" shows the graph, "Its derivative f′" and "Its second derivative f″" add the panels one at a time.
+    Point at $\\alpha_2 = 1$ in each. "At α₂: C⁰ and C¹" adds the table of left and right limits at $\\alpha_2$:
+    $f$ and $f'$ are equal from both sides, $f''$ jumps. The caption: its knot appears 2 times (defect 2),
+    leaving $C^1$.
+
+    Ask the room: the graph looks perfectly smooth at $\\alpha_2$; is it $C^2$ there? Answer: no, the $f''$
+    panel has a jump at 1. At the other breakpoint, 2, it is $C^2$: there $f''$ has no jump, only $f'''$ may
+    jump.
+
+    Misconception: the eye sees only $C^1$; smooth-looking is not smooth to every order. Drag the control
+    values: the values and slopes keep meeting at $\\alpha_2$ whatever you do, the second derivative never does,
+    because the knot vector, not the picture, decides the continuity.
+  `,
   steps: ["f", "Its derivative f′", "Its second derivative f″", "At α₂: C⁰ and C¹"],
   state: {
     v: controlValues(PIECEWISE_VALUES, Y),

@@ -32,6 +32,23 @@ const DEFINED = "Defect d: derivatives 0 to D − d agree";
 export const defect = defineSlide({
   title: "Defect",
   pages: "6",
+  notes: `
+    How smooth can two cubics be at $\\alpha_2 = 1$? The figure shows $p_1$ on $[0, 1]$ and $p_2$ on $[1, 2]$,
+    each continued dashed over the other interval.
+
+    Steps: "The question" (shown with a $C^1$ join). "The answer: D, and p₁ = p₂": with all $D + 1$ derivatives
+    equal the dashed and solid lines coincide: one cubic. "Defect d: derivatives 0 to D − d agree" gives the
+    definition, the radio buttons for $d$ and the table of derivatives at $\\alpha_2$, forced equal or free.
+    "Drag p₂'s free coefficients": the highlighted control values move; the $d$ free ones are exactly what $p_1$
+    does not decide.
+
+    Ask the room: with $d = 3$ and $D = 3$, what is forced? Answer: only the values, $i = 0$: a $C^0$ join,
+    three free coefficients.
+
+    Misconception: a bigger defect means less continuity, not more; and "at most $d$": a defect-1 join may
+    happen to be smoother. Errata on the slide: the lecture writes the defect "at $\\alpha_1$" and the last
+    relation as $P_1^D(\\alpha_1) = p_2^D(\\alpha_2)$; both are at $\\alpha_2$.
+  `,
   steps: ["The question", "The answer: D, and p₁ = p₂", DEFINED, "Drag p₂'s free coefficients"],
   state: {
     d: choice({ what: "the defect", initial: 1, options: [0, 1, 2, 3] }),

@@ -14,6 +14,22 @@ import { block, para, paras } from "./layout.js";
 export const freeDimensions = defineSlide({
   title: "Free Dimensions",
   pages: "7",
+  notes: `
+    The count of the lecture: $p_1$ is free, $D + 1$ coefficients; each later piece brings only its defect. The
+    figure is the knot vector B = [0,0,0,1,2,2,4,4,4] on an axis, with one box per piece.
+
+    Steps: "p₁ is free: D + 1 coefficients" shows the first box, +4. "Each further piece brings its defect"
+    brings the others in turn: +1 at the knot 1, +2 at the knot 2, with the running totals 4, 5, 7. "The count"
+    writes the sum: 4 + 1 + 2 = 7, which is $m - D + 1 = 9 - 3 + 1$. Type another knot vector in the field and
+    the count replays.
+
+    Ask the room: why does $p_2$ bring $d_2$ new numbers and not $D + 1$? Answer: $D + 1 - d_2$ of its
+    coefficients are fixed by the relations with $p_1$ at $\\alpha_2$; only $d_2$ are left to choose.
+
+    Misconception: the dimension counts free parameters, not pieces. B has 3 pieces and dimension 7, not 3, and
+    not 3 times 4 = 12. Say why the lecture says "roughly speaking": the count needs the relations to be
+    independent, which the next pages check on an example.
+  `,
   steps: ["p₁ is free: D + 1 coefficients", "Each further piece brings its defect", "The count"],
   state: { knots: knotState(B) },
   layout: { columns: "even", dense: true },

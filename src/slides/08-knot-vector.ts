@@ -14,6 +14,23 @@ const BASE = 92;
 export const knotVector = defineSlide({
   title: "Knot Vector",
   pages: "8",
+  notes: `
+    One list encodes $D$, the $\\alpha_i$ and the defects: the knot vector. The figure stacks one dot per
+    occurrence of a knot; the panel under it reads the vector (degree, length, breakpoints, control points). It
+    starts at O = [0,0,0,2,4,4,4].
+
+    Steps: "No entry more than D times" draws the line at $D$ dots. "The ends: D times each" marks the first and
+    last $D$ entries. "Breakpoints and their defects": an interior knot of multiplicity $d$ is a breakpoint of
+    defect $d$, joined $C^{D-d}$. "The lecture's examples" gives the table S, O, A, B, D with the checker's
+    verdict.
+
+    Ask the room: what does the checker say about D as printed? Answer: it has 9 entries, not 10, and its last
+    knot 4 occurs only twice, so it breaks the second rule. That is the erratum the slide corrects.
+
+    Misconception: a knot of multiplicity $D$ is not "a knot that appears $D$ times somewhere": multiplicity is
+    how often one value is repeated, side by side in the sorted list. And the ends repeat $D$ times here, not $D
+    + 1$ as in SciPy and most books.
+  `,
   steps: [
     "No entry more than D times",
     "The ends: D times each",

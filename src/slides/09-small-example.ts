@@ -21,6 +21,22 @@ function relationTex(r: Relation): string {
 export const smallExample = defineSlide({
   title: "Interpretation: A Small Example",
   pages: "9",
+  notes: `
+    The smallest real case: $V([0,0,1,2,2])$, quadratics on $[0, 2]$ with defect 1 at 1. The figure is one
+    member of $V$; drag its 4 control values.
+
+    Steps: "Six unknowns": $p_1 = a_0 + a_1 t + a_2 t^2$ and $p_2 = b_0 + b_1 t + b_2 t^2$. "Relation (i): the
+    slopes agree at 1": $a_1 + 2a_2 = b_1 + 2b_2$. "Relation (ii): the values agree at 1": $a_0 + a_1 + a_2 =
+    b_0 + b_1 + b_2$. "dim V = 6 − 2 = 4". The live line under the text plugs the current coefficients into both
+    relations while you drag.
+
+    Ask the room: why do two equations remove exactly two dimensions? Answer: they are independent (one involves
+    $a_0$, the other does not), so each cuts one dimension off the 6. Then ask what defect 2 at 1,
+    [0,0,1,1,2,2], would give: only the values agree, $6 - 1 = 5$.
+
+    Misconception: the 4 is not the number of pieces (2) nor the length of the knot vector (5). It is the number of
+    free parameters, and it matches $m - D + 1 = 5 - 2 + 1$, one per control value in the figure.
+  `,
   steps: [
     "Six unknowns",
     "Relation (i): the slopes agree at 1",

@@ -44,6 +44,22 @@ function nameOf(ts: readonly number[], i: number): string {
 export const largerExample = defineSlide({
   title: "Pictorially, a larger example",
   pages: "10",
+  notes: `
+    Knot insertion as a way of counting: start from O = [0,0,0,2,4,4,4] and a function in $V(O)$, insert knots
+    one at a time, and watch the table of knot vectors, lengths and dimensions.
+
+    Steps: "Insert 2: O becomes A": length 8, dim 6. "Insert 1: A becomes B": length 9, dim 7. Each row adds one
+    control value, while the graph stays inside the faint wide band of the first graph. "dim V = length − D + 1"
+    states the lecture's conclusion. Click the knot axis, or type a knot, to make your own chain; Reset brings
+    back the lecture's.
+
+    Ask the room: after inserting 2 into O, is the function still the same function? Answer: yes, the graph does
+    not move: it is the same function, now written in the bigger space $V(A)$ with one more control value.
+
+    Misconception: inserting a knot does not change the curve, it changes the space. The dimension belongs to
+    the space, not to the function: O has 5 control values, B has 7, and the function drawn is identical. That
+    is also why $\\dim V = m - D + 1$ follows: every insertion adds 1 to both sides.
+  `,
   steps: ["Insert 2: O becomes A", "Insert 1: A becomes B", "dim V = length − D + 1"],
   state: {
     ins: numbers({

@@ -19,6 +19,21 @@ const SPACES: readonly (readonly [NamedKnots, (typeof STEPS)[number]])[] = [
 export const moreExamples = defineSlide({
   title: "Interpretation: More Examples",
   pages: "11",
+  notes: `
+    The lecture's four spaces in words, with their dimensions from the knot vectors, and the chain they form.
+
+    Steps: "V(S)": cubics on $[0, 1]$, dimension 4. "V(O)": defect 1 at 2, dimension 5. "V(A)": defect 2 at 2,
+    dimension 6. "V(B)": defect 1 at 1 and 2 at 2, dimension 7. "V(O) ⊂ V(A) ⊂ V(B)" shows the inclusions on
+    three knot axes, each added knot marked. At the bottom the room can type its own knot vector; it starts at
+    [0,0,1,1,2,3,3], degree 2, dimension $7 - 2 + 1 = 6$.
+
+    Ask the room: is every function of $V(O)$ in $V(A)$, and the other way round? Answer: yes one way: in $V(O)$
+    a function is $C^2$ at 2, hence $C^1$ there. Not the other way: a function of $V(A)$ may have a jump in
+    $f''$ at 2.
+
+    Misconception: adding a knot does not add a condition; it removes one. More knots, weaker continuity, a
+    bigger space. The lecture's arrows $V(O) \\to V(A) \\to V(B)$ are inclusions.
+  `,
   steps: STEPS,
   state: { knots: knotState({ knots: [0, 0, 1, 1, 2, 3, 3], degree: 2 }) },
   layout: { columns: "figure", dense: true },

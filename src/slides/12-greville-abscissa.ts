@@ -12,6 +12,21 @@ import { bullets, para } from "./layout.js";
 export const grevilleAbscissa = defineSlide({
   title: "Greville Abscissa",
   pages: "12",
+  notes: `
+    The bridge from Bézier to B-splines: in the Bézier case every control point has a special point $\\xi_i =
+    i/n$. The figure shows the Bernstein basis with a slider for the degree $n$ (1 to 6, starting at 3).
+
+    Steps: "Special points ξᵢ = i/n" marks them: for $n = 3$, 0, 1/3, 2/3, 1. "A basis element per ξᵢ" draws
+    $B_0^n, \\ldots, B_n^n$: each peaks at its own $\\xi_i$. "A control point per ξᵢ" completes the list: the
+    control polygon sits over these points and the evaluation interpolates within it. Close with the lecture's
+    line: a similar process happens for general knot vectors.
+
+    Ask the room: where does $B_1^3$ have its maximum? Answer: at $1/3 = \\xi_1$. Move the slider and ask again
+    for another $n$: always at $i/n$.
+
+    Misconception: the $\\xi_i$ are not the knots. The Bézier knot vector [0,0,0,1,1,1] has only the values 0
+    and 1; the $\\xi_i$ are new points, averages of knots, as the next pages show.
+  `,
   steps: ["Special points ξᵢ = i/n", "A basis element per ξᵢ", "A control point per ξᵢ"],
   state: {
     n: number({ what: "the degree n", initial: 3, min: 1, max: 6, whole: true }),

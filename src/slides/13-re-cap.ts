@@ -8,6 +8,21 @@ import { block, paras } from "./layout.js";
 export const reCap = defineSlide({
   title: "Re-Cap",
   pages: "13",
+  notes: `
+    One picture of the Bézier case, to have it in mind: a cubic Bézier curve with its polygon $p_0, \\ldots,
+    p_3$, and the Bernstein basis $B_0^3, \\ldots, B_3^3$ beside it. No steps.
+
+    Point at a basis function: its control point is highlighted in the curve. Drag the points and remind the
+    room that $f(t) = \\sum_i p_i B_i^3(t)$: the basis functions are the weights, the points are the data.
+
+    Ask the room: at $t = 0$, which basis function is 1 and what does that say about the curve? Answer:
+    $B_0^3(0) = 1$ and the others are 0, so the curve starts exactly at $p_0$; the same holds at the other end
+    with $p_3$.
+
+    Misconception: the curve does not pass through $p_1$ and $p_2$. They pull the curve towards them, each most
+    strongly near its own $\\xi_i$, but in general they are not on it. This is the picture the B-spline pages
+    will generalise: one basis function and one control point per Greville abscissa.
+  `,
   steps: [],
   state: {
     p: planePoints(RECAP_POINTS, { what: "the control points" }),

@@ -15,6 +15,22 @@ const LEVELS = ["The first level", "The second level", "The third level: f(t)"] 
 export const deCasteljauSlide = defineSlide({
   title: "The de Casteljau procedure",
   pages: "14",
+  notes: `
+    Evaluation of the cubic Bézier curve at $t$ by repeated interpolation, level by level. It starts at $t =
+    0.4$ on the same polygon as the Re-Cap.
+
+    Steps: "The first level": 3 points, each on an edge of the polygon. "The second level": 2 points on the
+    edges between those. "The third level: f(t)": one point, drawn larger, the value $f(t)$; the status line
+    gives it and the count, 6 interpolations. Drag $t$ and the levels replay; drag the points too.
+
+    Ask the room: how many interpolations for 4 control points, and for $n + 1$? Answer: 3 + 2 + 1 = 6, and in
+    general $n(n+1)/2$, which is the cost on the page "An Issue".
+
+    Misconception: the ratio. The new point between $p_i$ and $p_{i+1}$ is $(1 - t) p_i + t p_{i+1}$: at $t =
+    0.4$ it lies nearer to $p_i$, not nearer to $p_{i+1}$. Remind the room that every level is a convex
+    combination of the one above: this is why the curve stays in the convex hull, the property the B-spline will
+    inherit.
+  `,
   steps: LEVELS,
   state: {
     t: number({ what: "the parameter t", initial: 0.4, min: 0, max: 1 }),

@@ -14,6 +14,23 @@ import { block, para } from "./layout.js";
 export const generalCase = defineSlide({
   title: "The General Case",
   pages: "15",
+  notes: `
+    The Greville abscissae of any knot vector: averages of $D$ consecutive knots. The boxes are the knots of O =
+    [0,0,0,2,4,4,4]; each bracket is a window of $D = 3$ of them, dropped onto the number line at its average.
+
+    Steps: "The first window": $\\xi_1 = (0+0+0)/3 = 0$. "The window slides": one window after another, and $Gr
+    = \\{0, 2/3, 2, 10/3, 4\\}$. "What the averages say": $|Gr| = 5 = m - D + 1$; the first and last knots are
+    in $Gr$, and so is any knot of multiplicity $D$; $Gr([0,0,0,1,1,1]) = \\{0, 1/3, 2/3, 1\\}$, the Bézier
+    points of "Greville Abscissa".
+
+    Ask the room: 2 is in $Gr(O)$; is that because 2 is a knot? Answer: no, it is the average $(0 + 2 + 4)/3$,
+    which happens to equal a knot. Pick A in the field: 2 occurs twice there, yet
+    $Gr(A) = \\{0, 2/3, 4/3, 8/3, 10/3, 4\\}$ has no 2. Only a knot of multiplicity $D$ is certain to
+    appear.
+
+    Erratum on the slide: the lecture calls this knot vector A and writes $Gr(A)$; it is O, the knot vector of
+    the examples.
+  `,
   steps: ["The first window", "The window slides", "What the averages say"],
   state: { knots: knotState(O) },
   layout: { columns: "even", dense: true },

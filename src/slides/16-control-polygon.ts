@@ -18,6 +18,23 @@ const functionOf = (values: readonly number[]) => functionSpline(O, values);
 export const controlPolygonSlide = defineSlide({
   title: "The Control Polygon",
   pages: "16",
+  notes: `
+    One control point per Greville abscissa. The figure is a function on O: $Gr(O)$ on the real line, a value
+    over each $\\xi_i$, and the curve.
+
+    Steps: "Gr(β) on the real line" marks the 5 abscissae 0, 2/3, 2, 10/3, 4. "A control point over each ξᵢ"
+    puts the points $(\\xi_i, p_i)$ above them; drag them up and down. "The polygon, and its curve" draws the
+    spline, and the button "Plane curve / function" switches to the same knot vector with points free in the
+    plane.
+
+    Ask the room: for a function, can I drag a control point sideways? Answer: no. Its position along the axis
+    is $\\xi_i$, fixed by the knot vector; only its value moves. In the plane version both coordinates are data,
+    and the curve is traced by a parameter $t$ that is no longer the horizontal axis.
+
+    Misconception: the control points sit over the Greville abscissae, not over the knots (2/3 and 10/3 are no knots
+    of O), and the curve does not pass through them, except at the two ends. The polygon is a rough sketch of the
+    function; the next pages refine it by inserting knots until it touches the curve.
+  `,
   steps: ["Gr(β) on the real line", "A control point over each ξᵢ", "The polygon, and its curve"],
   state: {
     v: controlValues(O_VALUES, Y),

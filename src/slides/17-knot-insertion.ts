@@ -17,6 +17,22 @@ const [low, high] = [O.knots[0]!, O.knots[O.knots.length - 1]!];
 export const knotInsertion = defineSlide({
   title: "The Knot Insertion",
   pages: "17",
+  notes: `
+    The basic process: from the polygon $P$ on $Gr(O)$, build the polygon $Q$ on $Gr(A)$ after inserting one
+    knot. The lecture's knot is 2; click the axis or type another.
+
+    Steps: "Compute Gr(A)": $\\eta$ marks below the axis, $Gr(A) = \\{0, 2/3, 4/3, 8/3, 10/3, 4\\}$, one more
+    than $Gr(O)$. "Each η between two adjacent ξ" writes each new abscissa as a convex combination: $4/3 = 1/2
+    \\cdot 2/3 + 1/2 \\cdot 2$. "The same weights on the points" draws the new points on the old edges with
+    those weights. "The curve is unchanged": at 161 points the curves of $P$ and $Q$ agree, and $Q$ has 6 points
+    where $P$ had 5.
+
+    Ask the room: which old control point has disappeared? Answer: $p_3$. $Q$ keeps $p_1, p_2, p_4, p_5$ and
+    replaces $p_3$ by two new points on its two edges.
+
+    Misconception: insertion does not just add a point and keep the others. It cuts a corner of the polygon: the
+    old corner point goes, the new ones lie on its edges, and the curve stays exactly where it was.
+  `,
   steps: ["Compute Gr(A)", "Each η between two adjacent ξ", "The same weights on the points", "The curve is unchanged"],
   state: {
     t: parameterState(base, 2, { what: "the knot to insert", check: checkInsertion }),

@@ -34,6 +34,22 @@ const mixed = (w: InsertionWeight) => w.left !== w.right;
 export const pictorially = defineSlide({
   title: "Pictorially",
   pages: "18",
+  notes: `
+    The lecture's picture of one insertion, in the plane: 2 inserted into O = [0,0,0,2,4,4,4], with the 5
+    control points of $P$ free to drag.
+
+    Steps: "The new abscissae": $4/3 = 1/2 \\cdot 2/3 + 1/2 \\cdot 2$ and $8/3 = 1/2 \\cdot 2 + 1/2 \\cdot
+    10/3$. "q₃ on the edge p₂p₃": $q_3 = 1/2\\, p_2 + 1/2\\, p_3$, the midpoint. "q₄ on the edge p₃p₄": $q_4 =
+    1/2\\, p_3 + 1/2\\, p_4$. "The new polygon, the same curve": the other points of $Q$ are those of $P$, the
+    corner at $p_3$ is cut off, and the curve has not moved.
+
+    Ask the room: why is $q_3$ exactly half way along its edge? Answer: because $4/3$ lies exactly half way
+    between $\\xi_2 = 2/3$ and $\\xi_3 = 2$. The position of $\\eta$ among the old abscissae gives the weight.
+
+    Misconception: the weights do not depend on the points. Drag the points of $P$: the new points move with
+    them, but the formulas on the left stay the same. They come from the knots alone, which is why one insertion
+    is a fixed linear map of the polygon.
+  `,
   steps: STEPS,
   state: { p: planePoints(POINTS) },
   layout: { columns: "even", dense: true },

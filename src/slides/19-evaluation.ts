@@ -21,6 +21,22 @@ const times = (n: number): string => (n === 1 ? "once" : n === 2 ? "twice" : `${
 export const evaluation = defineSlide({
   title: "Evaluation",
   pages: "19",
+  notes: `
+    De Boor's algorithm in the lecture's words: insert $t$ until its multiplicity is $D$, then read $f(t)$ off
+    the polygon. The knot vector A of the algorithm is the lecture's B = [0,0,0,1,2,2,4,4,4] with 7 control
+    values; $t$ starts at 3.
+
+    Steps: "Compute Gr(A)" marks the 7 abscissae. "Insert t: the first time", "Insert t: the second time",
+    "Insert t: the third time" each insert 3 and draw the new polygon over the faded older ones. "Read f(t) off
+    the polygon": 3 is now the Greville abscissa $\\xi_7$, so $f(3) = q_7 = 1.808$, the same as direct
+    evaluation. Drag the marker to another $t$ and the steps replay.
+
+    Ask the room: how many insertions at $t = 2$, and at $t = 0$? Answer: 2 already occurs twice, so $D - 2 =
+    1$; 0 occurs 3 times, so none: it is already a Greville abscissa.
+
+    Misconception: "insert $t$ $D$ times" has an "or" in the lecture: until the multiplicity of $t$ becomes $D$.
+    A knot already present needs fewer insertions; the steps that are not needed say so.
+  `,
   steps: ["Compute Gr(A)", ...INSERTIONS, "Read f(t) off the polygon"],
   state: {
     t: parameterState(spline, 3),

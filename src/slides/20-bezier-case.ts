@@ -26,6 +26,24 @@ const INSERTIONS = [
 export const bezierCase = defineSlide({
   title: "The Bezier Case",
   pages: "20",
+  notes: `
+    On S = [0,0,0,1,1,1] the evaluation by insertion (left) and de Casteljau's construction (right) side by
+    side, on the same four points. $t$ starts at 0.35.
+
+    Steps: "Insert t once: de Casteljau's first level": the insertion makes 3 new points, de Casteljau's first
+    level has 3, and the caption compares them. "Insert t twice: the second level": 2 and 2. "Insert t three
+    times: the point": one point, $f(t)$. Drag $t$ or a point and step again.
+
+    Ask the room: why do they agree? Answer: on S every Greville abscissa is $i/3$ and the new $\\eta$ falls
+    between two neighbours in the ratio $t : 1 - t$, so insertion interpolates each edge at $t$, which is
+    exactly de Casteljau's rule.
+
+    Also ask: at $t = 0$, how many insertions? None: 0 already occurs 3 times, $D$ of them, and $f(0) = p_1$.
+
+    Misconception: de Boor's algorithm is not a different method that happens to give the same curve. On the
+    Bézier knot vector it is de Casteljau, step for step; in general it is de Casteljau with unequal weights
+    taken from the knots.
+  `,
   steps: INSERTIONS,
   state: {
     t: parameterState(bezierSpline(POINTS), 0.35),

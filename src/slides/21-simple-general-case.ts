@@ -46,6 +46,25 @@ const printedP2 = (t: number) => ((2 - t) * t) / 2 + ((2 - t) * (t - 1)) / 2;
 export const simpleGeneralCase = defineSlide({
   title: "A Simple general Case",
   pages: "21",
+  notes: `
+    Inserting $t \\in [1, 2]$ twice into [0,0,1,2,2] and following the weights gives $f(t)$ as a combination of
+    $p_1, p_2, p_3$ with quadratic coefficients (here $p_1, p_2, p_3$ are the 2nd to 4th of the four points). No
+    state: the figure is drawn once.
+
+    Steps: "The first insertion of t" writes the two new points with weights linear in $t$. "The second
+    insertion of t" combines them into $f(t)$. "f(t) in p₁, p₂, p₃" multiplies out, and the dots show each
+    coefficient. "The coefficients are the basis functions" draws the basis functions as lines through the dots.
+
+    Ask the room: what must three coefficients of a convex combination add up to? Answer: 1, for every $t$.
+    Check the printed formula at $t = 3/2$: its coefficients sum to 0.875.
+
+    Erratum on the slide: the lecture prints $p_2$'s coefficient as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$; the
+    right one has no $\\frac{1}{2}$ on its second term: $\\frac{(2-t)t}{2} + (2-t)(t-1)$. The dashed line is the
+    printed one, and it misses the dots.
+
+    Misconception: the coefficients are not arbitrary polynomials; they are the basis functions, plotted on
+    the page "Basis Functions".
+  `,
   steps: [
     "The first insertion of t",
     "The second insertion of t",

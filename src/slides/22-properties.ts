@@ -27,6 +27,22 @@ const SAMPLES = Array.from({ length: 401 }, (_, i) => low + ((high - low) * i) /
 export const properties = defineSlide({
   title: "Properties",
   pages: "22",
+  notes: `
+    Two properties read off the evaluation procedure, on the cubic spline of B = [0,0,0,1,2,2,4,4,4] with 7
+    points in the plane. $t$ starts at 2.6.
+
+    Steps: "f(t) is a convex combination": the point $f(t)$, the $D + 1$ points that play a role highlighted and
+    their convex hull shaded. At 2.6 these are $p_4$ to $p_7$ with weights 0.229, 0.555, 0.189, 0.027, which sum
+    to 1. Drag $t$ and watch the hull hop from one group of four to the next. "Locality": drag a control point;
+    the part of the curve that moved is highlighted, and the caption compares it with that point's support.
+
+    Ask the room: if I drag $p_1$, which part of the curve can move? Answer: only $t \\in [0, 1]$, its support;
+    the rest of the curve does not change at all.
+
+    Misconception: convex hull of all the control points is true but weak; the curve lies, piece by piece, in
+    the hull of just $D + 1$ consecutive points. Note also the lecture's index typo $\\beta_{i_D+2}$, read as
+    $\\beta_{i-D+2}$.
+  `,
   steps: ["f(t) is a convex combination", "Locality"],
   state: {
     t: parameterState(spline(POINTS), 2.6),

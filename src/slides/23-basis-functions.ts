@@ -26,6 +26,21 @@ const unit = (i: number) =>
 export const basisFunctions = defineSlide({
   title: "Basis Functions",
   pages: "23",
+  notes: `
+    What the basis functions are: for [0,0,1,2,2], which needs 4 control points, $f_i$ is the spline whose
+    control polygon is 1 in one place and 0 elsewhere. Four panels, one per polygon.
+
+    Steps: "f₀: the polygon [1, 0, 0, 0]", "f₁: [0, 1, 0, 0]", "f₂: [0, 0, 1, 0]", "f₃: [0, 0, 0, 1]" bring in
+    one panel each. Point out that $f_0$ and $f_3$ reach 1 at the ends, while $f_1$ and $f_2$ stay below 1 and
+    straddle the breakpoint.
+
+    Ask the room: why are 4 functions enough for every member of $V([0,0,1,2,2])$? Answer: $\\dim V = 4$ (the
+    small example), and any member is $\\sum_i p_i f_i$: its control values are its coordinates in this basis.
+
+    Misconception: a basis function is not a piece. The space has 2 pieces and 4 basis functions; $f_1$ and
+    $f_2$ each live on both intervals and are themselves $C^1$ quadratic splines of $V$. The lecture numbers
+    them from 0 here, while "A Simple general Case" numbered the points from 1: say which you mean.
+  `,
   steps: UNIT_STEPS,
   layout: { columns: "text", dense: true },
   build({ text, figure }) {
@@ -76,6 +91,23 @@ const ALL = "All of them, and their sum";
 export const basisFunctionsAny = defineSlide({
   title: "Basis Functions: any knot vector",
   pages: "24",
+  notes: `
+    The same construction for any knot vector: all its $m - D + 1$ basis functions in one figure, starting with
+    B = [0,0,0,1,2,2,4,4,4], 7 functions.
+
+    Step: "All of them, and their sum" adds the dashed sum, which is 1 everywhere, and the text names it: a
+    partition of unity. Point at a function to shade its support. Type other knot vectors, or pick the examples,
+    including [0,0,1,2,2] from the last page.
+
+    Ask the room: at one value of $t$, how many cubic basis functions can be non-zero? Answer: at most $D + 1 =
+    4$; that is locality from the other side. Check with the support bands.
+
+    Misconception: partition of unity is not a coincidence of this example. It holds for every knot vector, and
+    with non-negativity it is exactly the convex-combination property of the page "Properties". Type a vector
+    with a knot of multiplicity $D$ inside, say [0,0,0,2,2,2,4,4,4]: the sum is still 1, and on each side of 2
+    the basis functions are the Bernstein polynomials of that interval, one of them shared at 2: a preview of
+    decoupling.
+  `,
   steps: [ALL],
   state: { knots: knotState(B) },
   layout: { columns: "even", dense: true },

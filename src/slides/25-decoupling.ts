@@ -110,12 +110,15 @@ interface Decoupled {
 function decouplingSlide<const N extends string>(o: {
   title: string;
   pages: string;
+  /** The page's own speaker notes. */
+  notes: string;
   steps: readonly N[];
   render(page: View, decoupled: Decoupled, step: Step<N>, how: How<State>): void;
 }): Slide {
   return defineSlide({
     title: o.title,
     pages: o.pages,
+    notes: o.notes,
     steps: o.steps,
     state: { knots: DECOUPLE_KNOTS },
     layout: { columns: "even", dense: true },
@@ -138,6 +141,22 @@ const PLAN = "What must be inserted";
 export const decoupling = decouplingSlide({
   title: "Decoupling",
   pages: "25",
+  notes: `
+    The lecture's question: what is the connection between piece-wise Bézier and B-splines? Its answer: insert
+    each knot until its multiplicity is $D$, then read off the control points of each segment. The figure is the
+    spline of B = [0,0,0,1,2,2,4,4,4] with 7 control points.
+
+    Step: "What must be inserted" reads the plan off the knot vector: raise 1 (now once) 2 more times, and 2
+    (now twice) 1 more time: 3 insertions in all. Type another knot vector and the plan changes; one with no
+    interior knot is already one Bézier curve.
+
+    Ask the room: how many insertions in general? Answer: for each interior knot, $D$ minus its multiplicity.
+    The ends already occur $D$ times, so they need none.
+
+    Misconception: decoupling does not approximate the B-spline by Bézier curves. Every insertion leaves the
+    curve exactly where it is, so the Bézier pieces are the spline itself, written differently. The next two
+    pages make the insertions and show the pieces.
+  `,
   steps: [PLAN],
   render(page, { knots, spline, run }, step) {
     const total = run.steps.length;
@@ -164,6 +183,22 @@ const APART = "The polygon falls apart";
 export const decouplingInsertions = decouplingSlide({
   title: "Decoupling: the insertions",
   pages: "26",
+  notes: `
+    The plan of the last page carried out on B = [0,0,0,1,2,2,4,4,4]. The curve stays fixed while the polygon
+    changes.
+
+    Steps: "The first insertion": 1 now occurs 2 times, 8 control points. "The second insertion": 1 occurs 3
+    times. "The third insertion": 2 occurs 3 times. For a knot vector that needs more, "Every remaining
+    insertion" makes the rest at once; here it says nothing remains. "The polygon falls apart": every interior
+    knot has multiplicity 3, and the polygon splits into 3 Bézier polygons of 4 points each.
+
+    Ask the room: 3 pieces of 4 points each, yet the last knot vector [0,0,0,1,1,1,2,2,2,4,4,4] has 10 control
+    points, not 12. Why? Answer: neighbouring pieces share their junction point; that shared point is the $C^0$
+    join of "Option 2".
+
+    Misconception: after decoupling the pieces are not free again. Their polygons still satisfy the smoothness
+    relations of the knot vector; moving one Bézier point alone would break them.
+  `,
   steps: [...ONE_BY_ONE, REST, APART],
   render(page, { knots, spline, run }, step, how) {
     const total = run.steps.length;
@@ -220,6 +255,22 @@ const EACH = "Each is a Bézier curve";
 export const decouplingPieces = decouplingSlide({
   title: "Decoupling: the Bézier pieces",
   pages: "27",
+  notes: `
+    The result of decoupling: the Bézier pieces of the spline of B, each in its colour.
+
+    Steps: "The pieces": 3 Bézier pieces of degree 3, on [0, 1], [1, 2] and [2, 4]. "Pull them apart" separates
+    them sideways so each polygon is seen on its own. "Each is a Bézier curve" draws each piece by de Casteljau
+    on its own 4 points; the caption checks it against the B-spline at 21 points per piece.
+
+    Ask the room: what is the evaluation cost now, and how does this answer "An Issue"? Answer: a point needs
+    only the 4 points of its piece, 6 interpolations, however long the curve is; moving a point changes a few
+    pieces only.
+
+    Misconception: the pieces are not on intervals of equal length: [2, 4] is twice as long as the others, and
+    de Casteljau runs on each piece's own parameter from 0 to 1. Close the loop: Option 2 (joined Bézier pieces)
+    and B-splines are the same curves; the knot vector keeps track of the smoothness that Option 2 had to impose
+    by hand.
+  `,
   steps: [PIECES, PULL, EACH],
   render(page, { knots, spline, run }, step) {
     // The pieces, each in its colour; pulled apart around the middle.

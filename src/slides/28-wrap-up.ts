@@ -5,6 +5,25 @@ import { block, para } from "./layout.js";
 export const wrapUp = defineSlide({
   title: "Wrap-Up",
   pages: "28",
+  notes: `
+    The lecture's last page: what it left out, and where the deck goes further. No steps.
+
+    Go through the four items. End conditions: not in the deck; every knot vector here has its ends repeated
+    exactly $D$ times, so the curve starts at the first control point and ends at the last. Subdivision: its
+    engine is knot insertion and decoupling; the links go there. Tensor-product surfaces: not in the deck. Plot
+    of the basis functions: now on two pages, also linked.
+
+    Ask the room: which page of today already does subdivision? Answer: "The Knot Insertion", and on a large
+    scale "Decoupling: the insertions": inserting knots refines the polygon without moving the curve, and
+    repeated insertion makes the polygon converge to the curve.
+
+    Misconception to leave them with: the lecture's knot vectors repeat the ends $D$ times, while SciPy and most
+    books repeat them $D + 1$ times. Before comparing with a library, add one more copy of the first and the
+    last knot; the curve does not change.
+
+    Finish with the three ideas of the hour: evaluation by knot insertion, the dimension $m - D + 1$ counted
+    from the knot vector, and decoupling into Bézier pieces.
+  `,
   steps: [],
   build({ root, linkTo }) {
     root.classList.add("wrap-up");

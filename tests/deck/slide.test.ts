@@ -18,6 +18,7 @@ function demo() {
   const slide = defineSlide({
     title: "Demo",
     pages: "0",
+    notes: "A demonstration.",
     steps: ["One", "Two"],
     state: {
       t: number({ what: "t", initial: 1, min: 0, max: 4 }),
@@ -78,6 +79,7 @@ describe("a declared slide", () => {
       defineSlide({
         title: "Twice",
         pages: "0",
+        notes: "A slide that cannot be.",
         steps: [],
         state: {
           knots: knotVector({ initial: { knots: [0, 1], degree: 1 } }),
@@ -120,6 +122,7 @@ describe("a declared slide's layout", () => {
     const { body } = mount({
       title: "Laid out",
       pages: "0",
+      notes: "Notes.",
       steps: [],
       layout: { columns: "figure", dense: true },
       build({ text, figure }) {
@@ -139,6 +142,7 @@ describe("a declared slide's layout", () => {
       body = mount({
         title: "Plain",
         pages: "0",
+        notes: "Notes.",
         steps: [],
         build:
           ({ figure }) =>
@@ -147,7 +151,7 @@ describe("a declared slide's layout", () => {
       }).body;
     }).toThrow('The slide "Plain" declares no columns: it has no figure column.');
     expect(body).toBeNull();
-    const plain = mount({ title: "Plain", pages: "0", steps: [], build: () => () => undefined }).body;
+    const plain = mount({ title: "Plain", pages: "0", notes: "Notes.", steps: [], build: () => () => undefined }).body;
     expect([plain.className, plain.children]).toEqual(["", []]);
   });
   it("setAndReplay replays the steps after a change that is taken, and not after a refusal", () => {
@@ -157,6 +161,7 @@ describe("a declared slide's layout", () => {
       {
         title: "Replayed",
         pages: "0",
+        notes: "Notes.",
         steps: ["One"],
         state: { t: number({ what: "t", initial: 1, min: 0, max: 4 }) },
         build(s) {
