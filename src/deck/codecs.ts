@@ -313,8 +313,11 @@ export function knotVector(o: KnotVectorOptions): Codec<KnotVector> {
       return no(`The degree must be a whole number from 1 to ${maxDegree}; it is ${String(v.degree)}.`);
     }
     if (v.knots.length > maxLength) return no(`That is ${v.knots.length} knots; at most ${maxLength} are allowed.`);
-    if (v.knots.some((k) => Math.abs(k) > MAX_MAGNITUDE)) {
-      return no(`Knots must lie between -${MAX_MAGNITUDE} and ${MAX_MAGNITUDE}.`);
+    const far = v.knots.findIndex((k) => !(Math.abs(k) <= MAX_MAGNITUDE));
+    if (far >= 0) {
+      return no(
+        `Knots must lie between -${MAX_MAGNITUDE} and ${MAX_MAGNITUDE}; knot ${far + 1} is ${String(v.knots[far])}.`,
+      );
     }
     const problems = checkKnots(v.knots, v.degree);
     if (problems.length > 0) return no(problems.map((p) => p.message).join(" "));

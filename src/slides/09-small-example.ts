@@ -1,3 +1,4 @@
+import { fixed } from "../figures/fraction.js";
 import { defineSlide } from "../deck/slide.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { tex } from "../figures/math.js";
@@ -97,8 +98,8 @@ export const smallExample = defineSlide({
       const a = p1!.coefficients.map((c) => c[0]!);
       const b = p2!.coefficients.map((c) => c[0]!);
       const lhs = (r: Relation, x: number[]) => r.coefficients.reduce((acc, c, j) => acc + c * x[j]!, 0);
-      // Three decimals; a rounding error in the last bits is no "-0.000".
-      const n = (x: number) => (Math.abs(x) < 5e-13 ? 0 : x).toFixed(3);
+      // Three decimals, after snapping float noise: the two sides of a relation print alike, and never "-0.000".
+      const n = (x: number) => fixed(x, 3);
       live.innerHTML =
         `Now ${tex(`a = (${a.map(n).join(", ")})`)} and ${tex(`b = (${b.map(n).join(", ")})`)}: ` +
         `${tex(relationTex(slope))} reads ${n(lhs(slope, a))} = ${n(lhs(slope, b))}, and ` +

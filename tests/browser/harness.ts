@@ -71,7 +71,7 @@ export async function onScreen(page: Page): Promise<{ title: string; slide: numb
 /** The deck's slide titles and step counts, read from the contents and each slide's controls. */
 export async function deckShape(page: Page): Promise<{ title: string; steps: number }[]> {
   return page.evaluate(() =>
-    [...document.querySelectorAll<HTMLButtonElement>(".contents-list button")].map((b) => ({
+    [...document.querySelectorAll<HTMLButtonElement>(".contents-list > li > button")].map((b) => ({
       title: b.textContent ?? "",
       steps: Number(b.dataset.steps),
     })),

@@ -170,24 +170,19 @@ describe("the deck in a real browser, served from a sub-path", () => {
 
   it("opens the contents with O or Esc, filters as one types, and goes with Enter", async () => {
     const { page } = await open(deckUrl("index.html"));
+    // The contents are the overview: a grid of tiles, each a thumbnail and the slide's title.
+    const titles = () => page.locator(".contents-list > li:not([hidden]) > button").allInnerTexts();
     await page.keyboard.press("o");
     await expect.poll(() => page.locator(".contents-dialog").getAttribute("open")).not.toBeNull();
     await page.keyboard.type("knot");
-    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual([
-      "Knot Vector",
-      "The Knot Insertion",
-      "Basis Functions: any knot vector",
-    ]);
+    expect(await titles()).toEqual(["Knot Vector", "The Knot Insertion", "Basis Functions: any knot vector"]);
     await page.keyboard.type(" v");
-    expect(await page.locator(".contents-list li:not([hidden])").allInnerTexts()).toEqual([
-      "Knot Vector",
-      "Basis Functions: any knot vector",
-    ]);
+    expect(await titles()).toEqual(["Knot Vector", "Basis Functions: any knot vector"]);
     await page.keyboard.press("Enter");
     expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 0 });
     await page.keyboard.press("Escape");
     await expect.poll(() => page.locator(".contents-dialog").getAttribute("open")).not.toBeNull();
-    await page.locator(".contents-list button", { hasText: "An Issue" }).click();
+    await page.locator(".contents-list > li > button", { hasText: "An Issue" }).click();
     expect(await onScreen(page)).toMatchObject({ title: "An Issue" });
     await page.context().close();
   });

@@ -98,7 +98,7 @@ describe("Piece-wise Polynomials", () => {
       .poll(() => page.locator(".toast").innerText())
       .toBe(
         'The control values in this link ("1,1,1,1,1,1,9") must hold numbers between -0.5 and 3.5; 9 is not. ' +
-          "The slide keeps what it showed.",
+          "The slide shows the lecture's example instead.",
       );
     expect(await handleValues(page)).toEqual(PIECEWISE_VALUES.map((x) => x.toFixed(2)));
     await expect.poll(() => page.url()).toMatch(/#\/4\/2$/);
@@ -156,7 +156,10 @@ describe("Piece-wise Polynomials: the picture", () => {
     const bad = await open(url(title, "/4?v=1,2"));
     await expect
       .poll(() => bad.page.locator(".toast").innerText())
-      .toBe('The control values in this link ("1,2") must have 7 numbers; it has 2. The slide keeps what it showed.');
+      .toBe(
+        'The control values in this link ("1,2") must have 7 numbers; it has 2. ' +
+          "The slide shows the lecture's example instead.",
+      );
     expect(await rows(bad.page)).toEqual(pictureRows(PIECEWISE_VALUES));
   });
 });
@@ -240,7 +243,7 @@ describe("Defect", () => {
     const bad = await open(url(title, "/3?d=7"));
     await expect
       .poll(() => bad.page.locator(".toast").innerText())
-      .toBe('The defect in this link ("7") must be one of 0, 1, 2, 3. The slide keeps what it showed.');
+      .toBe('The defect in this link ("7") must be one of 0, 1, 2, 3. The slide shows the lecture\'s example instead.');
     expect(await on(bad.page, ".defect-controls input:checked").getAttribute("value")).toBe("1");
     expect(await cells(bad.page)).toEqual(table(1, DEFECT_OFFSETS));
     await bad.page.goto(url(title, "/3?free=9,0,0"));
@@ -326,7 +329,7 @@ describe("Free Dimensions", () => {
       .poll(() => bad.page.locator(".toast").innerText())
       .toBe(
         "The knot vector in this link was refused: Knot 3 (1) occurs 3 times; a degree-2 knot vector allows " +
-          "at most 2. The slide keeps what it showed.",
+          "at most 2. The slide shows the lecture's example instead.",
       );
     expect(await on(bad.page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 2, 2, 4, 4, 4]");
     expect(await on(bad.page, ".count-sum").innerText()).toBe(sumOf(B.knots, B.degree));

@@ -1,7 +1,7 @@
 import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
 import { readNumber } from "../../src/deck/codecs.js";
-import { formatFraction } from "../../src/figures/fraction.js";
+import { fixed, formatFraction } from "../../src/figures/fraction.js";
 import {
   checkInsertion,
   checkKnots,
@@ -145,7 +145,7 @@ describe("Interpretation: A Small Example", () => {
   function caption(values: readonly number[]): string {
     const s: Spline = { degree: SMALL.degree, knots: SMALL.knots, points: values.map((v) => [v]) };
     const [a, b] = polynomialPieces(s).map((p) => p.coefficients.map((c) => c[0]!)) as [number[], number[]];
-    const n = (x: number) => (Math.abs(x) < 5e-13 ? 0 : x).toFixed(3);
+    const n = (x: number) => fixed(x, 3);
     const lhs = (r: Relation, x: number[]) => r.coefficients.reduce((acc, c, j) => acc + c * x[j]!, 0);
     return (
       `Now a = (${a.map(n).join(", ")}) and b = (${b.map(n).join(", ")}): a_1 + 2a_2 = b_1 + 2b_2 reads ` +
@@ -200,7 +200,7 @@ describe("Interpretation: A Small Example", () => {
     const refused = await open(url("Interpretation: A Small Example", "/4?v=1,2,9,1"));
     expect(await toast(refused.page)).toBe(
       'The control values in this link ("1,2,9,1") must hold numbers between -0.5 and 3; 9 is not. ' +
-        "The slide keeps what it showed.",
+        "The slide shows the lecture's example instead.",
     );
     expect(await live(refused.page)).toBe(caption(SMALL_VALUES));
   });
@@ -312,7 +312,7 @@ describe("Pictorially, a larger example", () => {
     const third = checkInsertion(chain([2, 2])[2]!, 2)[0]!.message;
     expect(await toast(refused.page)).toBe(
       `The inserted knots in this link ("2,2,2") cannot be inserted into O one after another: ${third} ` +
-        "The slide keeps what it showed.",
+        "The slide shows the lecture's example instead.",
     );
     expect(await rows(refused.page)).toEqual(expected([2, 1], ["O", "A", "B"]));
   });
@@ -328,7 +328,10 @@ describe("Pictorially, a larger example", () => {
     expect(await rows(page)).toEqual(expected(twelve, ["O"]));
     const long = await open(url(title, `/3?ins=${[...twelve, 3.5].join(",")}`));
     expect(await toast(long.page)).toMatch(
-      /^The inserted knots in this link \(".*"\) has too many entries \(13\); at most 12 are allowed\. The slide keeps/,
+      new RegExp(
+        String.raw`^The inserted knots in this link \(".*"\) has too many entries \(13\); at most 12 are allowed\. ` +
+          "The slide shows the lecture's example instead.$",
+      ),
     );
     expect(await rows(long.page)).toEqual(expected([2, 1], ["O", "A", "B"]));
   });
@@ -386,7 +389,7 @@ describe("Interpretation: More Examples", () => {
     expect(await toast(refused.page)).toBe(
       `The knot vector in this link was refused: ${checkKnots(broken, 2)
         .map((p) => p.message)
-        .join(" ")} The slide keeps what it showed.`,
+        .join(" ")} The slide shows the lecture's example instead.`,
     );
     expect(await on(refused.page, ".your-answer").innerText()).toBe(
       "V([0,0,1,1,2,3,3]) is the space of all piece-wise polynomial functions of degree 2 on [0, 3] with (i) " +

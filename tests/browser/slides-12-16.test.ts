@@ -13,6 +13,8 @@ const sub = (i: number) => [...String(i)].map((d) => SUB[Number(d)]).join("");
 const params = (page: Page) => new URLSearchParams(new URL(page.url()).hash.split("?")[1] ?? "");
 const toast = (page: Page) => page.locator(".toast").innerText();
 const kept = " The slide keeps what it showed.";
+/** A first visit with a refused link shows the slide's own example. */
+const firstVisit = " The slide shows the lecture's example instead.";
 /** The accessible names of the draggable points of the visible slide. */
 const handleNames = (page: Page) =>
   on(page, "circle.handle:visible").evaluateAll((cs) => cs.map((c) => c.getAttribute("aria-label")));
@@ -54,7 +56,7 @@ describe("Greville Abscissa", () => {
     const bad = await open(url("Greville Abscissa", "/3?n=9"));
     await expect
       .poll(() => toast(bad.page))
-      .toBe(`The degree n in this link ("9") must be a whole number from 1 to 6.${kept}`);
+      .toBe(`The degree n in this link ("9") must be a whole number from 1 to 6.${firstVisit}`);
     expect(await on(bad.page, "path.basis").count()).toBe(4);
     expect(await on(bad.page, ".t-slider output").innerText()).toBe("3");
     await expect.poll(() => bad.page.url()).toMatch(/#\/12\/3$/);
@@ -120,7 +122,8 @@ describe("Re-Cap", () => {
     await expect
       .poll(() => toast(bad.page))
       .toBe(
-        `The control points in this link ("1,2;3") cannot be read: point 2 ("3") is not a pair of numbers x,y.${kept}`,
+        'The control points in this link ("1,2;3") cannot be read: point 2 ("3") is not a pair of numbers x,y.' +
+          firstVisit,
       );
     expect(await handleNames(bad.page)).toEqual(RECAP_POINTS.map((p, i) => name(i, p)));
     // A point outside the box is moved to its edge, as a drag would.
@@ -239,7 +242,7 @@ describe("The General Case", () => {
     const problems = checkKnots([0, 0, 0, 1, 1], 3).map((p) => p.message);
     await expect
       .poll(() => toast(bad.page))
-      .toBe(`The knot vector in this link was refused: ${problems.join(" ")}${kept}`);
+      .toBe(`The knot vector in this link was refused: ${problems.join(" ")}${firstVisit}`);
     expect(await on(bad.page, ".xi-label").allTextContents()).toEqual(labels(O.knots, O.degree));
     expect(await on(bad.page, ".knot-text").inputValue()).toBe("[0, 0, 0, 2, 4, 4, 4]");
     await bad.page.context().close();
@@ -332,7 +335,9 @@ describe("The Control Polygon", () => {
     const bad = await open(url("The Control Polygon", "/3?v=0,0,9,0,0"));
     await expect
       .poll(() => toast(bad.page))
-      .toBe(`The control values in this link ("0,0,9,0,0") must hold numbers between -0.5 and 3.5; 9 is not.${kept}`);
+      .toBe(
+        `The control values in this link ("0,0,9,0,0") must hold numbers between -0.5 and 3.5; 9 is not.${firstVisit}`,
+      );
     expect(await handleNames(bad.page)).toEqual(valueNames(O_VALUES));
     await expect.poll(() => bad.page.url()).toMatch(/#\/16\/3$/);
     await bad.page.goto(url("The Control Polygon", "/3?plane=1,2"));
