@@ -1,7 +1,11 @@
 /**
  * The page that `npm run bench` drags in Chromium: a cubic spline with 1000 control points on
  * non-uniform knots, drawn at full resolution (24 samples per knot span, 24,000 in all) with the
- * deck's own figure toolkit. ?mode=full redraws everything on each move, for comparison.
+ * deck's own figure toolkit. The curve redraws only what changed, and the kernel recomputes only the
+ * Bezier pieces the moved point acts on (curveLayer's update, through withPoint). For comparison,
+ * ?mode=rebuild redraws only what changed but hands the figure a spline it cannot derive from the
+ * one it drew (a new knots array on every move), so that the kernel checks it and computes all its
+ * pieces anew, as before withPoint; ?mode=full redraws everything on each move.
  */
 import { draggablePoints } from "../src/figures/points.js";
 import type { XY } from "../src/figures/xy.js";
@@ -10,7 +14,8 @@ import { frame } from "../src/figures/frame.js";
 import type { Spline } from "../src/kernel/index.js";
 
 const N = 1000;
-const full = new URLSearchParams(location.search).get("mode") === "full";
+const mode = new URLSearchParams(location.search).get("mode");
+const full = mode === "full";
 let seed = 7;
 const rand = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
 const knots: number[] = [0, 0, 0];
@@ -42,7 +47,7 @@ const polygon = draggablePoints(f.layer("polygon"), {
       curve.draw(spline());
       polygon.draw(points);
     } else {
-      curve.update(spline(), i);
+      curve.update(mode === "rebuild" ? { degree: 3, knots: [...knots], points } : spline(), i);
       polygon.update(points, i);
     }
     times.push(performance.now() - t0);

@@ -3,16 +3,18 @@
  * instead, in one process, on the same curves: degree 3, plane, n = 10, 100 and 1000 control
  * points on non-uniform knots, 100,000 sorted parameters across the domain (both ends included).
  * It first checks that every contender agrees with the kernel, then prints points per second and
- * ratios. Numbers depend on the machine; the ratios are what to compare.
+ * ratios. Then the other operations (operations.ts) on the same curves, against every library that
+ * offers them. Numbers depend on the machine; the ratios are what to compare.
  */
 import { evaluate, evaluateMany, type Point, type Spline } from "../src/kernel/index.js";
+import { table, timeOperations } from "./operations.js";
 import { bSpline, loadRhino, nurbsLib, rhino3dm, verbNurbs, type Contender, type Curve } from "./peers.js";
 
 const PARAMETERS = 100_000;
 const SIZES = [10, 100, 1000];
 const MIN_TIME_MS = Number(process.env.BENCH_MS ?? 1000);
 const MIN_RUNS = 5;
-const TARGET = 2.5;
+const TARGET = 4;
 
 /** A small seeded generator (mulberry32), so every run times the same curves. */
 function random(seed: number): () => number {
@@ -113,8 +115,11 @@ async function main(): Promise<void> {
   );
   console.log(`Node ${process.version}. Ratios compare contenders in this one run.\n`);
   const summary: string[] = [];
+  const curves: Curve[] = [];
   for (const n of SIZES) {
     const c = curve(n, rand);
+    curves.push(c);
+    if (process.env.BENCH_OPERATIONS_ONLY) continue;
     const ts = parameters(c);
     const reference = evaluateMany(c, ts);
     const runs = entries.map((e) => ({ ...e, run: e.make(c) }));
@@ -147,6 +152,14 @@ async function main(): Promise<void> {
     console.log("");
   }
   console.log(summary.join("\n"));
+  const rows = timeOperations(curves, rand);
+  const behind = rows.filter((r) => r.kernel > r.peerTime);
+  console.log(`\n${table(rows)}\n`);
+  console.log(
+    behind.length === 0
+      ? "The kernel is at least as fast as the fastest peer on every operation at every n."
+      : `The kernel is BEHIND on: ${behind.map((r) => `${r.operation} at n = ${r.n}`).join("; ")}.`,
+  );
 }
 
 main().catch((e: unknown) => {

@@ -9,6 +9,7 @@
  * keys move the mark through the grid (Left and Right from the filter only while it is empty);
  * Enter goes to the marked slide; Esc closes. The slide on screen is marked "Now showing".
  */
+import { slidePage } from "./slidePage.js";
 import { formatHash } from "./location.js";
 import type { MountedSlide, Slide, SlideEnv } from "./slide.js";
 
@@ -177,14 +178,7 @@ export function createOverview(host: HTMLElement, slides: readonly Slide[], on: 
     const stage = document.createElement("div");
     stage.className = "overview-stage";
     // A div, not a section: the deck's slides are the only section.slide on the page.
-    const page = document.createElement("div");
-    page.className = "slide";
-    const h = document.createElement("h2");
-    h.className = "slide-title";
-    h.textContent = slide.title;
-    const body = document.createElement("div");
-    body.className = "slide-body";
-    page.append(h, body);
+    const { page, body } = slidePage(slide.title);
     stage.append(page);
     tile.thumb.append(stage);
     tile.view = slide.mount(body, env());

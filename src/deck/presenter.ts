@@ -4,6 +4,7 @@
  * the slide's notes; the time since the lecture began (with pause and reset) and the clock. It
  * follows the audience's window and leads it (twoScreens.ts).
  */
+import { slidePage } from "./slidePage.js";
 import { prose } from "../figures/math.js";
 import { createDeck, type Deck, type DeckPosition } from "./deck.js";
 import { formatHash, parseHash } from "./location.js";
@@ -154,14 +155,7 @@ function nextPreview(
     if (known !== undefined) return known;
     const slide = slides[n - 1]!;
     // A div, not a section: the preview is no slide of the deck's own.
-    const section = document.createElement("div");
-    section.className = "slide";
-    const h = document.createElement("h2");
-    h.className = "slide-title";
-    h.textContent = slide.title;
-    const body = document.createElement("div");
-    body.className = "slide-body";
-    section.append(h, body);
+    const { page: section, body } = slidePage(slide.title);
     stage.append(section);
     const mounted = { section, view: slide.mount(body, env) };
     views.set(n, mounted);

@@ -1,3 +1,4 @@
+import { slidePage } from "./slidePage.js";
 import { prose } from "../figures/math.js";
 import type { Slide, SlideEnv } from "./slide.js";
 
@@ -15,14 +16,7 @@ const PRINT_ENV: SlideEnv = {
  * motion. Show it once the section is in the page, so that its figures are laid out.
  */
 function printedSlide(spec: Slide, step: number, className: string): { section: HTMLElement; show: () => void } {
-  const section = document.createElement("section");
-  section.className = className;
-  const h = document.createElement("h2");
-  h.className = "slide-title";
-  h.textContent = spec.title;
-  const body = document.createElement("div");
-  body.className = "slide-body";
-  section.append(h, body);
+  const { page: section, body } = slidePage(spec.title, { tag: "section", className });
   return { section, show: () => spec.mount(body, PRINT_ENV).show(step, false) };
 }
 

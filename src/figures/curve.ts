@@ -1,5 +1,5 @@
 import type { ScaleLinear } from "d3-scale";
-import { distinctKnots, evaluateMany, support, toBezier, type Spline } from "../kernel/index.js";
+import { distinctKnots, evaluateMany, support, toBezier, withPoint, type Spline } from "../kernel/index.js";
 import type { G } from "./frame.js";
 import { bezierPath, polylinePath } from "./paths.js";
 
@@ -7,12 +7,17 @@ import { bezierPath, polylinePath } from "./paths.js";
  * A plane spline curve, split into chunks of knot spans (one path each) so that a redraw after one
  * control point moved rebuilds only the chunks on that point's support. Up to degree 3 each piece
  * is drawn exactly, as the SVG Bézier segment the kernel's toBezier gives; above, it is sampled
- * with evaluateMany.
+ * with evaluateMany. A redraw after one point moved asks the kernel for the spline drawn last with
+ * that point moved (withPoint), so that of its Bezier pieces only the D + 1 on the point's support
+ * are computed again, not all of them.
  */
 export interface CurveLayer {
   /** Draws the whole curve. */
   draw(spline: Spline): void;
-  /** Redraws only the part of the curve that control point `index` influences. */
+  /**
+   * Redraws only the part of the curve that control point `index` influences: `spline` is the one
+   * drawn last with that point moved (same degree, same knots array, the other points as they were).
+   */
   update(spline: Spline, index: number): void;
   /** The path's d attributes, for tests and print. */
   paths(): string[];
@@ -78,8 +83,8 @@ export function curveLayer(g: G, o: CurveOptions): CurveLayer {
       .attr("class", `curve ${o.className ?? ""}`.trim())
       .filter(which);
     if (spline.degree <= 3) {
-      const pieces = toBezier(spline);
-      sel.attr("d", (c) => bezierPath(pieces.slice(c.first, c.first + c.spans), o.x, o.y));
+      // Each chunk's pieces only: the kernel keeps the spline's Bezier points, so a range costs its length.
+      sel.attr("d", (c) => bezierPath(toBezier(spline, c.first, c.first + c.spans), o.x, o.y));
     } else {
       sel.attr("d", (c) => {
         const out = evaluateMany(spline, c.ts!, c.out!);
@@ -93,6 +98,8 @@ export function curveLayer(g: G, o: CurveOptions): CurveLayer {
   }
 
   let shape = "";
+  /** The spline drawn last, for `update` to derive the next one from. */
+  let drawn: Spline | null = null;
   return {
     draw(spline) {
       const key = `${spline.degree}|${spline.knots.join(",")}`;
@@ -101,11 +108,22 @@ export function curveLayer(g: G, o: CurveOptions): CurveLayer {
         shape = key;
       }
       render(spline, () => true);
+      drawn = spline;
     },
     update(spline, index) {
+      // The spline drawn last with point `index` moved: the kernel recomputes only the pieces it moves.
+      const last = drawn;
+      const next =
+        last !== null &&
+        last.degree === spline.degree &&
+        last.knots === spline.knots &&
+        last.points.length === spline.points.length
+          ? withPoint(last, index, spline.points[index]!)
+          : spline;
       // Control point i acts on its basis function's support only.
       const [lo, hi] = support(spline.knots, spline.degree, index);
-      render(spline, (c) => c.to >= lo && c.from <= hi);
+      render(next, (c) => c.to >= lo && c.from <= hi);
+      drawn = next;
     },
     paths() {
       return g

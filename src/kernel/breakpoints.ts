@@ -1,4 +1,4 @@
-import { assertKnots, knotRuns } from "./knots.js";
+import { assertKnots, runsOf } from "./knots.js";
 
 /** An interior breakpoint of a knot vector and what it means for the spaces of the lecture. */
 export interface Breakpoint {
@@ -16,8 +16,7 @@ export interface Breakpoint {
 
 /** The interior breakpoints of a valid knot vector, left to right. */
 export function breakpoints(knots: readonly number[], degree: number): Breakpoint[] {
-  assertKnots(knots, degree);
-  const runs = knotRuns(knots);
+  const runs = runsOf(assertKnots(knots, degree));
   return runs.slice(1, -1).map((run) => ({
     value: run.value,
     index: run.index,
@@ -29,6 +28,5 @@ export function breakpoints(knots: readonly number[], degree: number): Breakpoin
 
 /** The distinct knot values alpha_1 < ... < alpha_k of a valid knot vector. */
 export function distinctKnots(knots: readonly number[], degree: number): number[] {
-  assertKnots(knots, degree);
-  return knotRuns(knots).map((run) => run.value);
+  return runsOf(assertKnots(knots, degree)).map((run) => run.value);
 }

@@ -1,6 +1,7 @@
-import { SplineError } from "./errors.js";
+import { coordinateProblem } from "./bounds.js";
+import { refusal, SplineError } from "./errors.js";
 import { formatNumber as fmt } from "./format.js";
-import { isListLike } from "./util.js";
+import { readList } from "./util.js";
 import type { Point } from "./types.js";
 
 /** de Casteljau's construction: every level of interpolation, and the point it ends in. */
@@ -13,38 +14,22 @@ export interface DeCasteljau {
   interpolations: number;
 }
 
-/** The Bezier curve of `points` at s in [0, 1], by repeated linear interpolation. */
+/**
+ * The Bezier curve of `points` at s in [0, 1], by repeated linear interpolation. Coordinates lie
+ * within -1e150..1e150, as a spline's do, so that no interpolation overflows.
+ */
 export function deCasteljau(points: readonly Point[], s: number): DeCasteljau {
-  if (!isListLike(points) || points.length === 0) {
-    throw new SplineError("no-points", "A Bezier curve needs at least one control point.");
-  }
-  if (typeof s !== "number" || !Number.isFinite(s)) {
-    throw new SplineError("parameter-not-finite", `The parameter s is ${fmt(s)}; it must be a finite number.`);
-  }
-  if (s < 0 || s > 1) {
-    throw new SplineError("parameter-out-of-domain", `The parameter s = ${fmt(s)} lies outside [0, 1].`);
-  }
-  const dim = isListLike(points[0]) ? points[0].length : 0;
-  Array.from(points).forEach((p, i) => {
-    if (!isListLike(p) || p.length !== dim || dim === 0) {
-      throw new SplineError(
-        "point-dimension",
-        "All control points must have the same number of coordinates: " +
-          `point 1 has ${dim}, point ${i + 1} has ${isListLike(p) ? p.length : 0}.`,
-      );
+  const polygon = readPolygon(points, () => {
+    if (typeof s !== "number" || !Number.isFinite(s)) {
+      throw new SplineError("parameter-not-finite", `The parameter s is ${fmt(s)}; it must be a finite number.`);
     }
-    Array.from(p as ArrayLike<unknown>).forEach((x, c) => {
-      if (typeof x !== "number" || !Number.isFinite(x)) {
-        throw new SplineError(
-          "point-not-finite",
-          `Coordinate ${c + 1} of control point ${i + 1} is ${fmt(x)}; it must be a finite number.`,
-        );
-      }
-    });
+    if (s < 0 || s > 1) {
+      throw new SplineError("parameter-out-of-domain", `The parameter s = ${fmt(s)} lies outside [0, 1].`);
+    }
   });
-  const levels: number[][][] = [Array.from(points, (p) => Array.from(p))];
+  const levels: number[][][] = [polygon];
   let interpolations = 0;
-  for (let r = 1; r < points.length; r++) {
+  for (let r = 1; r < polygon.length; r++) {
     const prev = levels[r - 1]!;
     const next: number[][] = [];
     for (let i = 0; i + 1 < prev.length; i++) {
@@ -54,4 +39,39 @@ export function deCasteljau(points: readonly Point[], s: number): DeCasteljau {
     levels.push(next);
   }
   return { value: [...levels[levels.length - 1]![0]!], levels, interpolations };
+}
+
+/**
+ * The control points as read once each (fresh arrays), or a SplineError for the first thing wrong:
+ * no points, then what `checkS` throws, then the points' dimensions and coordinates.
+ */
+function readPolygon(points: unknown, checkS: () => void): number[][] {
+  let polygon: number[][];
+  try {
+    const list = readList(points);
+    if (list === null || list.length === 0) {
+      throw new SplineError("no-points", "A Bezier curve needs at least one control point.");
+    }
+    checkS();
+    const rows = list.map(readList);
+    const dim = rows[0]?.length ?? 0;
+    rows.forEach((p, i) => {
+      if (p === null || p.length !== dim || dim === 0) {
+        throw new SplineError(
+          "point-dimension",
+          "All control points must have the same number of coordinates: " +
+            `point 1 has ${dim}, point ${i + 1} has ${p === null ? 0 : p.length}.`,
+        );
+      }
+      p.forEach((x, c) => {
+        const problem = coordinateProblem(i, c, x);
+        if (problem !== null) throw refusal(problem);
+      });
+    });
+    polygon = rows as number[][];
+  } catch (e) {
+    if (e instanceof SplineError) throw e;
+    throw new SplineError("invalid-spline", "The control points could not be read as a list of points.");
+  }
+  return polygon;
 }

@@ -1,6 +1,6 @@
 import { insertKnot, type Insertion } from "./insert.js";
-import { multiplicity } from "./knots.js";
-import { assertParameter, prepare } from "./prepared.js";
+import { countOf } from "./knots.js";
+import { assertParameter, pointAt, prepare } from "./prepared.js";
 import type { Spline } from "./types.js";
 
 /** The lecture's evaluation, with every intermediate polygon. */
@@ -26,7 +26,7 @@ export function evaluateByInsertion(spline: Spline, t: number): InsertionEvaluat
   const prep = prepare(spline);
   assertParameter(prep, t);
   const D = prep.degree;
-  const multiplicityBefore = multiplicity(spline.knots, t);
+  const multiplicityBefore = countOf(prep.knots, t);
   const steps: Insertion[] = [];
   let current = spline;
   for (let s = multiplicityBefore; s < D; s++) {
@@ -34,6 +34,9 @@ export function evaluateByInsertion(spline: Spline, t: number): InsertionEvaluat
     steps.push(step);
     current = step.spline;
   }
-  const index = current.knots.indexOf(t);
-  return { value: [...current.points[index]!], steps, spline: current, index, multiplicityBefore };
+  // Read off the kernel's own copy: the last insertion's points, or the spline's as first read.
+  const last = steps[steps.length - 1];
+  const index = (last === undefined ? prep.knots : last.spline.knots).indexOf(t);
+  const value = last === undefined ? pointAt(prep.P, index, prep.dim) : [...last.spline.points[index]!];
+  return { value, steps, spline: current, index, multiplicityBefore };
 }

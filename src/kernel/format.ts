@@ -1,11 +1,14 @@
-/** Numbers as a message to a student shows them: whole numbers plainly, others to 6 digits. */
+/**
+ * Numbers as a message to a student shows them: whole numbers plainly, others to 6 digits, and
+ * powers of ten without a plus sign (1e150, 5e-324).
+ */
 export function formatNumber(x: unknown): string {
   if (typeof x !== "number") return x === undefined ? "nothing" : describeValue(x);
   if (Number.isNaN(x)) return "NaN";
   if (x === Infinity) return "infinity";
   if (x === -Infinity) return "minus infinity";
-  if (Number.isInteger(x)) return String(x);
-  return String(Number(x.toPrecision(6)));
+  if (Number.isInteger(x)) return String(x).replace("e+", "e");
+  return String(Number(x.toPrecision(6))).replace("e+", "e");
 }
 
 /** "once", "twice", "3 times". */
@@ -18,7 +21,7 @@ export function formatTimes(count: number): string {
 /** x as `formatNumber` writes it, but with every digit when that would read like one of `others`. */
 export function formatApart(x: number, others: readonly number[]): string {
   const short = formatNumber(x);
-  return others.some((o) => o !== x && formatNumber(o) === short) ? String(x) : short;
+  return others.some((o) => o !== x && formatNumber(o) === short) ? String(x).replace("e+", "e") : short;
 }
 
 /** A value that is not a number, named for a message; never throws (BigInt, cycles, Proxies). */
@@ -29,6 +32,9 @@ function describeValue(x: unknown): string {
     if (x === null || typeof x === "boolean") return String(x);
     if (typeof x === "function") return "a function";
     if (typeof x === "symbol") return "a symbol";
+    if (x instanceof Number || x instanceof String || x instanceof Boolean) {
+      return `an object that wraps ${describeValue(x.valueOf()).replace(/^(\d.*)$/, "the number $1")}`;
+    }
     return JSON.stringify(x) ?? "an object";
   } catch {
     return isArray(x) ? "a list" : "an object";

@@ -2,11 +2,11 @@ import { assertKnots } from "./knots.js";
 
 /**
  * The Greville abscissae xi_i = (b_i + ... + b_{i+D-1}) / D, i = 1..m-D+1, of a valid knot vector:
- * one per control point, strictly increasing, the first and last knots among them.
+ * one per control point, increasing, the first and last knots among them. The sums are finite:
+ * D knots of at most 1e150 in magnitude.
  */
 export function greville(knots: readonly number[], degree: number): number[] {
-  assertKnots(knots, degree);
-  return grevilleUnchecked(knots, degree);
+  return grevilleUnchecked(assertKnots(knots, degree), degree);
 }
 
 /** `greville` for a knot vector already known to be valid. */

@@ -1,9 +1,20 @@
 import { refusal } from "./errors.js";
 import { formatNumber as fmt, formatTimes } from "./format.js";
-import { grevilleUnchecked } from "./greville.js";
-import { multiplicity } from "./knots.js";
-import { examine, findSpan, guarded, parameterProblem, prepare, pointAt, type KnotFrame } from "./prepared.js";
+import { countOf } from "./knots.js";
+import {
+  examine,
+  findSpan,
+  guarded,
+  madeSpline,
+  parameterProblem,
+  pointAt,
+  preparedFrom,
+  prepare,
+  type KnotFrame,
+  type Prepared,
+} from "./prepared.js";
 import type { SplineProblem } from "./problems.js";
+import { floats } from "./util.js";
 import type { Point, Spline } from "./types.js";
 
 /**
@@ -49,56 +60,224 @@ const NEW_KNOT = "of the new knot";
  * abscissa), write each new abscissa as a convex combination of two adjacent old ones, and apply
  * the same weights to the control points (Boehm's algorithm). The curve is unchanged; the input
  * is not mutated. t must lie inside the domain and occur fewer than D times.
+ *
+ * The new spline is built at once, O(n); the construction (`grevilleBefore`, `grevilleAfter`,
+ * `weights`) when first read, then kept. The kernel knows the new spline to be valid: it does not
+ * check it again when it is used.
  */
 export function insertKnot(spline: Spline, t: number): Insertion {
   const prep = prepare(spline);
-  const problem = insertionProblem(prep, t);
-  if (problem !== null) throw refusal(problem);
   const { degree: p, n, dim, U, P } = prep;
-  const before = multiplicity(spline.knots, t);
-  const k = findSpan(prep, t);
-  const knots = [...spline.knots];
-  knots.splice(k, 0, t);
-  const grevilleBefore = grevilleUnchecked(spline.knots, p);
-  const grevilleAfter = grevilleUnchecked(knots, p);
+  // t's span k (U[k] <= t < U[k+1]) and how often t occurs already: the knots equal to it end at k.
+  let k = -1;
+  let before = 0;
+  if (typeof t === "number" && t > prep.a && t < prep.b) {
+    k = findSpan(prep, t);
+    while (before < p && U[k - before] === t) before++;
+  }
+  if (k < 0 || before >= p) throw refusal(insertionProblem(prep, t)!);
 
-  const points: Point[] = [];
-  const weights: InsertionWeight[] = [];
+  const knots = knotsWith(U, k, t);
+
+  // The D weights of the new points k - p + 1 .. k, and the points themselves, fresh arrays.
+  const alphas = new Array<number>(p);
+  const points = new Array<Point>(n + 1);
+  if (dim === 2) for (let i = 0; i <= k - p; i++) points[i] = [P[2 * i]!, P[2 * i + 1]!];
+  else for (let i = 0; i <= k - p; i++) points[i] = pointAt(P, i, dim);
   let first = -1;
   let last = -1;
-  for (let i = 0; i <= n; i++) {
-    if (i <= k - p) {
-      points.push(pointAt(P, i, dim));
-      weights.push({ index: i, left: i, right: i, weight: 0, eta: grevilleAfter[i]! });
-    } else if (i > k) {
-      points.push(pointAt(P, i - 1, dim));
-      weights.push({ index: i, left: i - 1, right: i - 1, weight: 0, eta: grevilleAfter[i]! });
+  const q = new Array<number>(dim);
+  for (let i = k - p + 1; i <= k; i++) {
+    const alpha = insertionWeight(U, p, i, t);
+    alphas[i - (k - p + 1)] = alpha;
+    if (alpha === 0) {
+      points[i] = pointAt(P, i - 1, dim);
+      continue;
+    }
+    for (let c = 0; c < dim; c++) q[c] = (1 - alpha) * P[(i - 1) * dim + c]! + alpha * P[i * dim + c]!;
+    points[i] = [...q];
+    if (first < 0) first = i;
+    last = i;
+  }
+  if (dim === 2) for (let i = k + 1; i <= n; i++) points[i] = [P[2 * i - 2]!, P[2 * i - 1]!];
+  else for (let i = k + 1; i <= n; i++) points[i] = pointAt(P, i - 1, dim);
+
+  const next = madeSpline(p, knots, points, () => inserted(prep, k, t, alphas));
+  return new InsertionResult(next, t, k, before, first < 0 ? null : [first, last], prep, alphas);
+}
+
+/**
+ * The Greville abscissae of the knots of the padded vector U (b_1 .. b_m at U[1 .. m]), with t
+ * inserted at position k when k >= 0: each sum of D knots taken in order, from 0, as
+ * `grevilleUnchecked` takes it, so the same numbers.
+ */
+function grevilleOfPadded(U: Float64Array, k: number, t: number, p: number): number[] {
+  const m = U.length - 2 + (k >= 0 ? 1 : 0);
+  const n = m - p + 1;
+  const xi = new Array<number>(n);
+  for (let i = 0; i < n; i++) {
+    let sum = 0;
+    for (let j = i; j < i + p; j++) sum += k < 0 || j < k ? U[j + 1]! : j === k ? t : U[j]!;
+    xi[i] = sum / p;
+  }
+  return xi;
+}
+
+/** The knots of the padded vector U (b_1 .. b_m at U[1 .. m]) with t inserted at position k, as a plain list. */
+function knotsWith(U: Float64Array, k: number, t: number): number[] {
+  const m = U.length - 2;
+  const knots = new Array<number>(m + 1);
+  for (let i = 0; i < k; i++) knots[i] = U[i + 1]!;
+  knots[k] = t;
+  for (let i = k; i < m; i++) knots[i + 1] = U[i + 1]!;
+  return knots;
+}
+
+/** Below this many control points the construction costs less than putting it off: it is made at once. */
+const EAGER_BELOW = 24;
+
+/**
+ * The Insertion that insertKnot returns: plain data, and from EAGER_BELOW control points on, the
+ * construction (grevilleBefore, grevilleAfter, weights) as getters of its own that compute it when
+ * first read and then keep it. So it reads, spreads and compares as an object of nine fields.
+ */
+class InsertionResult {
+  // Declared only: the constructor makes them, in the order of the Insertion interface.
+  declare spline: Spline;
+  declare t: number;
+  declare position: number;
+  declare multiplicityBefore: number;
+  declare multiplicityAfter: number;
+  declare grevilleBefore: number[];
+  declare grevilleAfter: number[];
+  declare weights: InsertionWeight[];
+  declare changed: [number, number] | null;
+  // The kernel's own copies of what the construction needs (the public fields are the caller's).
+  readonly #prep: Prepared;
+  readonly #k: number;
+  readonly #t: number;
+  readonly #alphas: readonly number[];
+  #before: number[] | null = null;
+  #after: number[] | null = null;
+  #weights: InsertionWeight[] | null = null;
+
+  constructor(
+    spline: Spline,
+    t: number,
+    position: number,
+    multiplicityBefore: number,
+    changed: [number, number] | null,
+    prep: Prepared,
+    alphas: readonly number[],
+  ) {
+    this.#prep = prep;
+    this.#k = position;
+    this.#t = t;
+    this.#alphas = alphas;
+    this.spline = spline;
+    this.t = t;
+    this.position = position;
+    this.multiplicityBefore = multiplicityBefore;
+    this.multiplicityAfter = multiplicityBefore + 1;
+    if (prep.n < EAGER_BELOW) {
+      this.grevilleBefore = this.#grevilleBefore();
+      this.grevilleAfter = this.#grevilleAfter();
+      this.weights = this.#weightsOf();
     } else {
-      const alpha = (t - U[i]!) / (U[i + p]! - U[i]!);
-      if (alpha === 0) {
-        points.push(pointAt(P, i - 1, dim));
-        weights.push({ index: i, left: i - 1, right: i - 1, weight: 0, eta: grevilleAfter[i]! });
-        continue;
-      }
-      const q = new Array<number>(dim);
-      for (let c = 0; c < dim; c++) q[c] = (1 - alpha) * P[(i - 1) * dim + c]! + alpha * P[i * dim + c]!;
-      points.push(q);
-      weights.push({ index: i, left: i - 1, right: i, weight: alpha, eta: grevilleAfter[i]! });
-      if (first < 0) first = i;
-      last = i;
+      Object.defineProperty(this, "grevilleBefore", InsertionResult.#lazyBefore);
+      Object.defineProperty(this, "grevilleAfter", InsertionResult.#lazyAfter);
+      Object.defineProperty(this, "weights", InsertionResult.#lazyWeights);
+    }
+    this.changed = changed;
+  }
+
+  #grevilleBefore(): number[] {
+    return (this.#before ??= grevilleOfPadded(this.#prep.U, -1, 0, this.#prep.degree));
+  }
+
+  #grevilleAfter(): number[] {
+    return (this.#after ??= grevilleOfPadded(this.#prep.U, this.#k, this.#t, this.#prep.degree));
+  }
+
+  #weightsOf(): InsertionWeight[] {
+    const p = this.#prep.degree;
+    return (this.#weights ??= insertionWeights(this.#grevilleAfter(), this.#k, p, this.#alphas));
+  }
+
+  static readonly #lazyBefore: PropertyDescriptor = {
+    get(this: InsertionResult) {
+      return this.#grevilleBefore();
+    },
+    enumerable: true,
+    configurable: true,
+  };
+
+  static readonly #lazyAfter: PropertyDescriptor = {
+    get(this: InsertionResult) {
+      return this.#grevilleAfter();
+    },
+    enumerable: true,
+    configurable: true,
+  };
+
+  static readonly #lazyWeights: PropertyDescriptor = {
+    get(this: InsertionResult) {
+      return this.#weightsOf();
+    },
+    enumerable: true,
+    configurable: true,
+  };
+}
+
+/** The flat form of the spline that inserting t at span k makes, with the insertion's weights, from the old one's. */
+function inserted(prep: Prepared, k: number, t: number, alphas: readonly number[]): Prepared {
+  const { degree: p, n, dim, U, P } = prep;
+  const knots = knotsWith(U, k, t);
+  const Q = floats((n + 1) * dim);
+  for (let x = 0; x < (k - p + 1) * dim; x++) Q[x] = P[x]!;
+  for (let i = k - p + 1; i <= k; i++) {
+    const alpha = alphas[i - (k - p + 1)]!;
+    for (let c = 0; c < dim; c++) {
+      const x = P[(i - 1) * dim + c]!;
+      Q[i * dim + c] = alpha === 0 ? x : (1 - alpha) * x + alpha * P[i * dim + c]!;
     }
   }
-  return {
-    spline: { degree: p, knots, points },
-    t,
-    position: k,
-    multiplicityBefore: before,
-    multiplicityAfter: before + 1,
-    grevilleBefore,
-    grevilleAfter,
-    weights,
-    changed: first < 0 ? null : [first, last],
-  };
+  for (let x = k * dim; x < n * dim; x++) Q[x + dim] = P[x]!;
+  return preparedFrom(p, knots, Q, dim);
+}
+
+/**
+ * The weights of an insertion at span k with the D weights `alphas` of points k - D + 1 .. k, one
+ * entry per new control point, with the new Greville abscissae eta.
+ */
+export function insertionWeights(
+  eta: readonly number[],
+  k: number,
+  p: number,
+  alphas: ArrayLike<number>,
+): InsertionWeight[] {
+  const weights = new Array<InsertionWeight>(eta.length);
+  for (let i = 0; i < eta.length; i++) {
+    const e = eta[i]!;
+    if (i <= k - p) weights[i] = { index: i, left: i, right: i, weight: 0, eta: e };
+    else if (i > k) weights[i] = { index: i, left: i - 1, right: i - 1, weight: 0, eta: e };
+    else {
+      const alpha = alphas[i - (k - p + 1)]!;
+      weights[i] =
+        alpha === 0
+          ? { index: i, left: i - 1, right: i - 1, weight: 0, eta: e }
+          : { index: i, left: i - 1, right: i, weight: alpha, eta: e };
+    }
+  }
+  return weights;
+}
+
+/**
+ * The weight of new control point i when t is inserted into the padded knot vector U of degree p:
+ * q_i = (1 - weight) p_(i-1) + weight p_i. A ratio of two differences of knots, in [0, 1].
+ */
+export function insertionWeight(U: ArrayLike<number>, p: number, i: number, t: number): number {
+  return (t - U[i]!) / (U[i + p]! - U[i]!);
 }
 
 /**
@@ -119,7 +298,7 @@ function insertionProblem(frame: KnotFrame, t: unknown): SplineProblem | null {
   const problem = parameterProblem(frame, t, NEW_KNOT);
   if (problem !== null || typeof t !== "number") return problem;
   const { degree: D, knots, a, b } = frame;
-  const before = multiplicity(knots, t);
+  const before = countOf(knots, t);
   if (before < D) return null;
   const where = t === a || t === b ? "an end of the domain" : "already a knot";
   return {

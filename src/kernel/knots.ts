@@ -1,5 +1,6 @@
-import { refusal } from "./errors.js";
-import { isListLike } from "./util.js";
+import { domainTooNarrow, KNOT_LIMIT, knotOutOfRange, MIN_DOMAIN_WIDTH } from "./bounds.js";
+import { refusal, SplineError } from "./errors.js";
+import { floats, readList } from "./util.js";
 import { formatNumber as fmt, formatTimes } from "./format.js";
 import type { KnotProblem, SplineProblem } from "./problems.js";
 
@@ -16,51 +17,148 @@ export interface KnotRun {
  * Everything wrong with `knots` as a degree-`degree` knot vector of the lecture: [] when it is
  * valid. A valid vector has a whole degree D >= 1, finite numbers that never decrease, its first
  * value exactly D times and its last value exactly D times, no value more than D times, and a last
- * value larger than the first.
- * It never throws, whatever it is given.
+ * value larger than the first. So that every function computes with it in floating point, its knots
+ * lie within -1e150..1e150 ("out-of-range") and its first and last knot at least 1e-300 apart
+ * ("too-close"); see bounds.ts. It never throws, whatever it is given.
  */
 export function checkKnots(knots: unknown, degree: unknown): KnotProblem[] {
+  return inspectKnots(knots, degree).problems;
+}
+
+/** What `checkKnots` found, and the knots as read (once each), to compute with when valid. */
+export interface KnotInspection {
+  problems: KnotProblem[];
+  /** The knots as read; for a valid vector read by the quick path, null (they are U[1 .. m]). */
+  list: number[] | null;
+  /** For a valid vector read by the quick path: the knots padded (U[0] = b_1, U[m+1] = b_m). */
+  U: Float64Array | null;
+}
+
+const UNREADABLE_KNOTS: KnotProblem = {
+  code: "unreadable",
+  index: null,
+  message: "The knot vector could not be read as a list of numbers.",
+};
+
+/**
+ * What `checkKnots` finds, and the knots as read, once each: a plain array of knots is read straight
+ * into the padded vector and checked in the same pass; on any doubt (or for anything else) every
+ * check runs, on the entries as read.
+ */
+export function inspectKnots(knots: unknown, degree: unknown): KnotInspection {
+  const problems = degreeProblems(degree);
   try {
-    return findProblems(knots, degree);
+    if (problems.length === 0 && Array.isArray(knots)) {
+      const read = readPadded(knots, degree as number);
+      if (read instanceof Float64Array && paddedValid) return { problems, list: null, U: read };
+      if (read !== null) {
+        const list = read instanceof Float64Array ? Array.from(read.subarray(1, read.length - 1)) : read;
+        findProblems(list, degree, problems);
+        return { problems, list: list as number[], U: null };
+      }
+    }
+    const list = readList(knots);
+    if (list === null) {
+      problems.push({ code: "not-a-list", index: null, message: "The knot vector must be a list of numbers." });
+      return { problems, list: [], U: null };
+    }
+    findProblems(list, degree, problems);
+    return { problems, list: list as number[], U: null };
   } catch {
-    return [{ code: "unreadable", index: null, message: "The knot vector could not be read as a list of numbers." }];
+    return { problems: [...problems, UNREADABLE_KNOTS], list: [], U: null };
   }
 }
 
-function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
-  const problems: KnotProblem[] = [];
-  const degreeOk = typeof degree === "number" && Number.isInteger(degree) && degree >= 1;
-  if (!degreeOk) {
-    problems.push({
+/** Whether the vector that `readPadded` read last is valid. */
+let paddedValid = false;
+
+/**
+ * The entries of an array read once each: into U[1 .. m] of a padded vector (U[0] = U[1], U[m+1] =
+ * U[m]) while they are numbers, as they are (a plain list) from the first that is not one on; null
+ * when its length is not a length (as `readList` would say). It sets `paddedValid` to whether they
+ * form a valid degree-D knot vector: true means `findProblems` would find nothing.
+ */
+function readPadded(knots: readonly unknown[], D: number): Float64Array | unknown[] | null {
+  const m: unknown = knots.length;
+  if (typeof m !== "number" || !Number.isSafeInteger(m) || m < 0) return null;
+  paddedValid = false;
+  const U = floats(m + 2);
+  let ok = m >= 2 * D;
+  let prev = -Infinity;
+  let run = 0;
+  let firstRun = 0;
+  for (let i = 0; i < m; i++) {
+    const x = knots[i];
+    if (typeof x !== "number") {
+      // Not a number: the rest is read as it is, for findProblems to name.
+      const list: unknown[] = Array.from(U.subarray(1, i + 1));
+      list.push(x);
+      for (let j = i + 1; j < m; j++) list.push(knots[j]);
+      return list;
+    }
+    U[i + 1] = x;
+    // NaN and the infinities fail the range test.
+    if (!(x >= -KNOT_LIMIT && x <= KNOT_LIMIT)) ok = false;
+    else if (x === prev) {
+      if (++run > D) ok = false;
+    } else {
+      if (x < prev) ok = false;
+      if (firstRun === 0) firstRun = run;
+      run = 1;
+      prev = x;
+    }
+  }
+  if (m > 0) {
+    U[0] = U[1]!;
+    U[m + 1] = U[m]!;
+  }
+  // firstRun is still 0 after a single run (an empty domain).
+  paddedValid = ok && firstRun === D && run === D && U[m]! - U[1]! >= MIN_DOMAIN_WIDTH;
+  return U;
+}
+
+function isDegree(degree: unknown): degree is number {
+  return typeof degree === "number" && Number.isInteger(degree) && degree >= 1;
+}
+
+function degreeProblems(degree: unknown): KnotProblem[] {
+  if (isDegree(degree)) return [];
+  return [
+    {
       code: "invalid-degree",
       index: null,
       message: `The degree must be a whole number, at least 1; it is ${fmt(degree)}.`,
-    });
+    },
+  ];
+}
+
+/** Why entry i of a list of knots is not a knot, or null when it is one. */
+function entryProblem(i: number, x: unknown): KnotProblem | null {
+  if (typeof x !== "number" || Number.isNaN(x)) {
+    return { code: "not-a-number", index: i, message: `Knot ${i + 1} (${fmt(x)}) is not a number.` };
   }
-  if (!isListLike(knots)) {
-    problems.push({ code: "not-a-list", index: null, message: "The knot vector must be a list of numbers." });
-    return problems;
+  if (!Number.isFinite(x)) {
+    return { code: "not-finite", index: i, message: `Knot ${i + 1} is ${fmt(x)}; knots must be finite numbers.` };
   }
+  if (x > KNOT_LIMIT || x < -KNOT_LIMIT) return knotOutOfRange(i, x);
+  return null;
+}
+
+function findProblems(knots: readonly unknown[], degree: unknown, problems: KnotProblem[]): void {
+  const degreeOk = isDegree(degree);
   const m = knots.length;
   if (m === 0) {
     const need = degreeOk ? ` A degree-${degree} knot vector needs at least ${2 * degree} entries.` : "";
     problems.push({ code: "empty", index: null, message: `The knot vector is empty.${need}` });
-    return problems;
+    return;
   }
 
   let entriesOk = true;
   for (let i = 0; i < m; i++) {
-    const x: unknown = knots[i];
-    if (typeof x !== "number" || Number.isNaN(x)) {
+    const problem = entryProblem(i, knots[i]);
+    if (problem !== null) {
       entriesOk = false;
-      problems.push({ code: "not-a-number", index: i, message: `Knot ${i + 1} (${fmt(x)}) is not a number.` });
-    } else if (!Number.isFinite(x)) {
-      entriesOk = false;
-      problems.push({
-        code: "not-finite",
-        index: i,
-        message: `Knot ${i + 1} is ${fmt(x)}; knots must be finite numbers.`,
-      });
+      problems.push(problem);
     }
   }
 
@@ -77,10 +175,10 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
       });
     }
   }
-  if (!entriesOk || !ordered || !degreeOk) return problems;
+  if (!entriesOk || !ordered || !degreeOk) return;
 
   const D = degree;
-  const runs = knotRuns(knots as readonly number[]);
+  const runs = runsOf(knots as readonly number[]);
   for (const run of runs) {
     if (run.multiplicity > D) {
       problems.push({
@@ -100,7 +198,7 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
         `All knots are equal (${fmt(runs[0]!.value)}), so the spline would live on an empty interval; ` +
         "the last knot must be larger than the first.",
     });
-    return problems;
+    return;
   }
   const first = runs[0]!;
   const last = runs[runs.length - 1]!;
@@ -122,7 +220,7 @@ function findProblems(knots: unknown, degree: unknown): KnotProblem[] {
         `a degree-${D} knot vector ends with it exactly ${D} times.`,
     });
   }
-  return problems;
+  if (last.value - first.value < MIN_DOMAIN_WIDTH) problems.push(domainTooNarrow(last.index, first.value, last.value));
 }
 
 function isFiniteNumber(x: unknown): x is number {
@@ -138,14 +236,51 @@ export function knotsProblem(problems: readonly KnotProblem[]): SplineProblem {
   return { code, index: null, message: problems.map((p) => p.message).join(" "), knotProblems: problems };
 }
 
-/** Throws a SplineError listing every problem unless `knots` is a valid degree-`degree` knot vector. */
-export function assertKnots(knots: readonly number[], degree: number): void {
-  const problems = checkKnots(knots, degree);
+/**
+ * The knots, as read once, of a valid degree-`degree` knot vector; otherwise it throws a SplineError
+ * listing every problem. Compute with the list it returns, not with `knots` itself.
+ */
+export function assertKnots(knots: readonly number[], degree: number): readonly number[] {
+  const { problems, list, U } = inspectKnots(knots, degree);
   if (problems.length > 0) throw refusal(knotsProblem(problems));
+  return list ?? Array.from(U!.subarray(1, U!.length - 1));
 }
 
-/** The runs of equal values of a sorted knot vector, in order. */
+/**
+ * The entries of a list of finite numbers, read once each; otherwise it throws a SplineError
+ * ("invalid-knots") that names every entry that is not one.
+ */
+function assertNumbers(knots: unknown): readonly number[] {
+  let problems: KnotProblem[];
+  let list: unknown[] | null = null;
+  try {
+    list = readList(knots);
+    problems =
+      list === null
+        ? [{ code: "not-a-list", index: null, message: "The knot vector must be a list of numbers." }]
+        : list.flatMap((x, i) => {
+            const p = entryProblem(i, x);
+            return p === null || p.code === "out-of-range" ? [] : [p];
+          });
+  } catch {
+    problems = [
+      { code: "unreadable", index: null, message: "The knot vector could not be read as a list of numbers." },
+    ];
+  }
+  if (problems.length > 0) throw refusal(knotsProblem(problems));
+  return list as number[];
+}
+
+/**
+ * The runs of equal values of a knot vector (a list of finite numbers, sorted as knots are), in
+ * order. It throws a SplineError for anything else.
+ */
 export function knotRuns(knots: readonly number[]): KnotRun[] {
+  return runsOf(assertNumbers(knots));
+}
+
+/** `knotRuns` of a list already known to hold finite numbers. */
+export function runsOf(knots: readonly number[]): KnotRun[] {
   const runs: KnotRun[] = [];
   for (let i = 0; i < knots.length; i++) {
     const last = runs[runs.length - 1];
@@ -155,8 +290,17 @@ export function knotRuns(knots: readonly number[]): KnotRun[] {
   return runs;
 }
 
-/** How often `t` occurs in `knots`. */
+/** How often the finite number `t` occurs in `knots`, a list of finite numbers. */
 export function multiplicity(knots: readonly number[], t: number): number {
+  const list = assertNumbers(knots);
+  if (typeof t !== "number" || !Number.isFinite(t)) {
+    throw new SplineError("parameter-not-finite", `The value t is ${fmt(t)}; it must be a finite number.`);
+  }
+  return countOf(list, t);
+}
+
+/** `multiplicity` for a list already known to hold finite numbers. */
+export function countOf(knots: readonly number[], t: number): number {
   let count = 0;
   for (const k of knots) if (k === t) count++;
   return count;

@@ -15,6 +15,8 @@ export type KnotProblemCode =
   | "start-multiplicity"
   | "end-multiplicity"
   | "empty-domain"
+  | "out-of-range"
+  | "too-close"
   | "unreadable";
 
 /** One thing wrong with a knot vector. */
@@ -34,10 +36,14 @@ export type SplineErrorCode =
   | "point-count"
   | "point-dimension"
   | "point-not-finite"
+  | "point-out-of-range"
   | "parameter-not-finite"
   | "parameter-out-of-domain"
   | "multiplicity-full"
   | "invalid-order"
+  | "invalid-parameters"
+  | "invalid-output"
+  | "not-representable"
   | "no-points";
 
 /**
@@ -46,7 +52,10 @@ export type SplineErrorCode =
  */
 export interface SplineProblem {
   code: SplineErrorCode;
-  /** The 0-based control point it concerns (point-dimension, point-not-finite); null otherwise. */
+  /**
+   * The 0-based control point it concerns (point-dimension, point-not-finite, point-out-of-range),
+   * or the 0-based parameter of `checkParameters`; null otherwise.
+   */
   index: number | null;
   /** What is wrong and what to change, in words a student can act on; points are counted from 1. */
   message: string;

@@ -4,7 +4,8 @@ export type Point = readonly number[];
 /**
  * A B-spline in the lecture's convention: a degree-D knot vector b_1 <= ... <= b_m whose first D
  * and last D entries are equal (end multiplicity exactly D, not D + 1) and in which no entry occurs
- * more than D times. It carries n = m - D + 1 control points, one per Greville abscissa.
+ * more than D times. It carries n = m - D + 1 control points, one per Greville abscissa. Knots and
+ * coordinates lie within -1e150..1e150 and the domain is at least 1e-300 wide (see bounds.ts).
  *
  * Splines are values: the kernel never mutates one, and it may remember what it learnt about a
  * spline object (validation, its Bezier pieces) for as long as that object lives. Build a new
