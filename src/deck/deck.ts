@@ -11,6 +11,7 @@ import type { DeckAction } from "./keys.js";
 import { formatHash, parseHash } from "./location.js";
 import { ends, moveTo, next as nextMove, previous as previousMove, type Move, type Position } from "./navigator.js";
 import type { MountedSlide, Slide, SlideEnv } from "./slide.js";
+import { slidePage } from "./slidePage.js";
 import { fitStage } from "./stage.js";
 import { stepControls, type StepControls } from "./stepControls.js";
 
@@ -123,20 +124,14 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     const existing = mounted[index];
     if (existing !== null && existing !== undefined) return existing;
     const slide = slides[index]!;
-    const section = document.createElement("section");
-    section.className = "slide";
+    const { page: section, body } = slidePage(slide.title, { tag: "section" });
     section.id = `slide-${index + 1}`;
     section.setAttribute("aria-labelledby", `slide-${index + 1}-title`);
     section.setAttribute("aria-roledescription", "slide");
     section.hidden = true;
-    const h = document.createElement("h2");
+    const h = section.querySelector("h2")!;
     h.id = `slide-${index + 1}-title`;
-    h.className = "slide-title";
-    h.textContent = slide.title;
     h.tabIndex = -1;
-    const body = document.createElement("div");
-    body.className = "slide-body";
-    section.append(h, body);
     let reset: HTMLButtonElement | null = null;
     if (slide.editable) {
       reset = document.createElement("button");
