@@ -50,7 +50,7 @@ function readPolygon(points: unknown, checkS: () => void): number[][] {
   try {
     const list = readList(points);
     if (list === null || list.length === 0) {
-      throw new SplineError("no-points", "A Bezier curve needs at least one control point.");
+      throw new SplineError("no-points", "A Bézier curve needs at least one control point.");
     }
     checkS();
     const rows = list.map(readList);

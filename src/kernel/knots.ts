@@ -1,7 +1,7 @@
 import { domainTooNarrow, KNOT_LIMIT, knotOutOfRange, MIN_DOMAIN_WIDTH } from "./bounds.js";
 import { refusal, SplineError } from "./errors.js";
 import { floats, readList } from "./util.js";
-import { formatNumber as fmt, formatTimes } from "./format.js";
+import { formatApart, formatNumber as fmt, formatTimes } from "./format.js";
 import type { KnotProblem, SplineProblem } from "./problems.js";
 
 export type { KnotProblem, KnotProblemCode } from "./problems.js";
@@ -19,10 +19,55 @@ export interface KnotRun {
  * value exactly D times and its last value exactly D times, no value more than D times, and a last
  * value larger than the first. So that every function computes with it in floating point, its knots
  * lie within -1e150..1e150 ("out-of-range") and its first and last knot at least 1e-300 apart
- * ("too-close"); see bounds.ts. It never throws, whatever it is given.
+ * ("too-close"); see bounds.ts. With `{ ends: "at-most-D" }` (see KnotOptions) the ends may occur
+ * fewer than D times, and the domain [b_D, b_(m-D+1)] takes the place of [b_1, b_m] in these rules.
+ * It never throws, whatever it is given.
  */
-export function checkKnots(knots: unknown, degree: unknown): KnotProblem[] {
-  return inspectKnots(knots, degree).problems;
+export function checkKnots(knots: unknown, degree: unknown, options?: KnotOptions): KnotProblem[] {
+  return inspectKnots(knots, degree, options).problems;
+}
+
+/**
+ * Which ends a knot vector may have. "exactly-D" (the default) is the lecture's rule: the first and
+ * the last value occur exactly D times, and the domain is [b_1, b_m]. "at-most-D" is the general
+ * form (floating, unclamped and periodic ends): no value occurs more than D times, there are at
+ * least 2D knots, and the domain [b_D, b_(m-D+1)] (see `splineDomain`) is not empty. Knots outside
+ * the domain only shape the basis functions at its ends. The lecture drops the textbook's outermost
+ * knot at each end; de Boor's algorithm never reads it on the domain, so no value stands in for it.
+ */
+export interface KnotOptions {
+  ends?: KnotEnds;
+}
+
+export type KnotEnds = "exactly-D" | "at-most-D";
+
+/** The ends rule of `options`, or null when it is not one (an unreadable options object included). */
+function endsOf(options: unknown): KnotEnds | null {
+  try {
+    if (options === undefined) return "exactly-D";
+    if (typeof options !== "object" || options === null) return null;
+    const ends: unknown = (options as KnotOptions).ends;
+    if (ends === undefined) return "exactly-D";
+    return ends === "exactly-D" || ends === "at-most-D" ? ends : null;
+  } catch {
+    return null;
+  }
+}
+
+function endsProblem(options: unknown): KnotProblem {
+  let given: unknown = options;
+  try {
+    if (typeof options === "object" && options !== null) given = (options as KnotOptions).ends;
+  } catch {
+    given = "an unreadable object";
+  }
+  return {
+    code: "invalid-ends",
+    index: null,
+    message:
+      `The ends of a knot vector are "exactly-D" (the lecture's) or "at-most-D" (the general form); ` +
+      `they were given as ${fmt(given)}.`,
+  };
 }
 
 /** What `checkKnots` found, and the knots as read (once each), to compute with when valid. */
@@ -45,15 +90,17 @@ const UNREADABLE_KNOTS: KnotProblem = {
  * into the padded vector and checked in the same pass; on any doubt (or for anything else) every
  * check runs, on the entries as read.
  */
-export function inspectKnots(knots: unknown, degree: unknown): KnotInspection {
+export function inspectKnots(knots: unknown, degree: unknown, options?: unknown): KnotInspection {
   const problems = degreeProblems(degree);
+  const ends = endsOf(options);
+  if (ends === null) problems.push(endsProblem(options));
   try {
-    if (problems.length === 0 && Array.isArray(knots)) {
+    if (problems.length === 0 && ends === "exactly-D" && Array.isArray(knots)) {
       const read = readPadded(knots, degree as number);
       if (read instanceof Float64Array && paddedValid) return { problems, list: null, U: read };
       if (read !== null) {
         const list = read instanceof Float64Array ? Array.from(read.subarray(1, read.length - 1)) : read;
-        findProblems(list, degree, problems);
+        findProblems(list, degree, problems, ends ?? "exactly-D");
         return { problems, list: list as number[], U: null };
       }
     }
@@ -62,7 +109,7 @@ export function inspectKnots(knots: unknown, degree: unknown): KnotInspection {
       problems.push({ code: "not-a-list", index: null, message: "The knot vector must be a list of numbers." });
       return { problems, list: [], U: null };
     }
-    findProblems(list, degree, problems);
+    findProblems(list, degree, problems, ends ?? "exactly-D");
     return { problems, list: list as number[], U: null };
   } catch {
     return { problems: [...problems, UNREADABLE_KNOTS], list: [], U: null };
@@ -144,7 +191,7 @@ function entryProblem(i: number, x: unknown): KnotProblem | null {
   return null;
 }
 
-function findProblems(knots: readonly unknown[], degree: unknown, problems: KnotProblem[]): void {
+function findProblems(knots: readonly unknown[], degree: unknown, problems: KnotProblem[], ends: KnotEnds): void {
   const degreeOk = isDegree(degree);
   const m = knots.length;
   if (m === 0) {
@@ -200,6 +247,10 @@ function findProblems(knots: readonly unknown[], degree: unknown, problems: Knot
     });
     return;
   }
+  if (ends === "at-most-D") {
+    domainProblems(knots as readonly number[], D, problems);
+    return;
+  }
   const first = runs[0]!;
   const last = runs[runs.length - 1]!;
   if (first.multiplicity < D) {
@@ -223,6 +274,41 @@ function findProblems(knots: readonly unknown[], degree: unknown, problems: Knot
   if (last.value - first.value < MIN_DOMAIN_WIDTH) problems.push(domainTooNarrow(last.index, first.value, last.value));
 }
 
+/** The general form's rule: at least 2D knots, and a domain [b_D, b_(m-D+1)] that is not empty. */
+function domainProblems(knots: readonly number[], D: number, problems: KnotProblem[]): void {
+  const m = knots.length;
+  if (m < 2 * D) {
+    problems.push({
+      code: "too-short",
+      index: null,
+      message:
+        `A degree-${D} knot vector needs at least ${2 * D} knots (2D), so that its domain ` +
+        `[b_${D}, b_(m-${D}+1)] is not empty; it has ${m}: add ${2 * D - m} more.`,
+    });
+    return;
+  }
+  const a = knots[D - 1]!;
+  const b = knots[m - D]!;
+  const ends = `knot ${D} (${formatApart(a, [b])}) and knot ${m - D + 1} (${formatApart(b, [a])})`;
+  if (a === b) {
+    problems.push({
+      code: "empty-domain",
+      index: m - D,
+      message:
+        `The domain [b_${D}, b_${m - D + 1}] is empty: ${ends} are equal; ` +
+        `make knot ${m - D + 1} larger than knot ${D}.`,
+    });
+  } else if (b - a < MIN_DOMAIN_WIDTH) {
+    problems.push({
+      code: "too-close",
+      index: m - D,
+      message:
+        `The ends of the domain, ${ends}, are too close to tell apart in floating point: ` +
+        `they must lie at least ${fmt(MIN_DOMAIN_WIDTH)} apart.`,
+    });
+  }
+}
+
 function isFiniteNumber(x: unknown): x is number {
   return typeof x === "number" && Number.isFinite(x);
 }
@@ -240,8 +326,8 @@ export function knotsProblem(problems: readonly KnotProblem[]): SplineProblem {
  * The knots, as read once, of a valid degree-`degree` knot vector; otherwise it throws a SplineError
  * listing every problem. Compute with the list it returns, not with `knots` itself.
  */
-export function assertKnots(knots: readonly number[], degree: number): readonly number[] {
-  const { problems, list, U } = inspectKnots(knots, degree);
+export function assertKnots(knots: readonly number[], degree: number, options?: KnotOptions): readonly number[] {
+  const { problems, list, U } = inspectKnots(knots, degree, options);
   if (problems.length > 0) throw refusal(knotsProblem(problems));
   return list ?? Array.from(U!.subarray(1, U!.length - 1));
 }

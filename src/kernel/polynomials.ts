@@ -40,7 +40,7 @@ export function segmentSpline(
     const given = count < 0 ? "no list of them was" : `${count} ${count === 1 ? "was" : "were"}`;
     throw new SplineError(
       "point-count",
-      `A Bezier segment of degree ${degree} has ${degree + 1} control points, but ${given} given.`,
+      `A Bézier segment of degree ${degree} has ${degree + 1} control points, but ${given} given.`,
     );
   }
   const [a, b] = ends as [number, number];

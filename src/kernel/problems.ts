@@ -17,6 +17,8 @@ export type KnotProblemCode =
   | "empty-domain"
   | "out-of-range"
   | "too-close"
+  | "too-short"
+  | "invalid-ends"
   | "unreadable";
 
 /** One thing wrong with a knot vector. */
@@ -44,7 +46,8 @@ export type SplineErrorCode =
   | "invalid-parameters"
   | "invalid-output"
   | "not-representable"
-  | "no-points";
+  | "no-points"
+  | "invalid-levels";
 
 /**
  * One reason why the kernel would refuse a spline, or a parameter on it: the `code` and `message`
