@@ -1,4 +1,5 @@
 import "katex/dist/katex.min.css";
+import "./styles/themes.css";
 import "./styles/deck.css";
 import { createDeck } from "./deck/deck.js";
 import { connectEmbed } from "./deck/embed.js";
@@ -27,8 +28,13 @@ function onlyParam(): { only: number | null; problem: string | null } {
 if (query.has("print")) {
   document.documentElement.classList.add("print-mode");
   app.remove();
-  // ?print=notes: one page per slide, at its last step, with its speaker notes.
-  const pages = query.get("print") === "notes" ? buildNotesPrint(printRoot, slides) : buildPrint(printRoot, slides);
+  // ?print: every step of every slide; ?print=slides: each slide at its last step; ?print=notes: each
+  // slide at its last step with its speaker notes.
+  const form = query.get("print");
+  const pages =
+    form === "notes"
+      ? buildNotesPrint(printRoot, slides)
+      : buildPrint(printRoot, slides, form === "slides" ? "slides" : "steps");
   printRoot.dataset.pages = String(pages);
   printRoot.dataset.ready = "true";
 } else if (query.has("presenter") && !query.has("embed")) {

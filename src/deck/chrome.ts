@@ -1,11 +1,12 @@
 /**
- * The deck's chrome: the lecture's bar (title, contents, N / M, Go Back, Full Screen, help), its
- * dialogs (the overview of every slide with a filter, go to, keys), the message toast and the
+ * The deck's chrome: the lecture's bar (title, contents, N / M, Go Back, Full Screen, View, help), its
+ * dialogs (the overview of every slide with a filter, go to, view, keys), the message toast and the
  * screen-reader announcer. It shows what it is told and reports what the reader asks for; it decides nothing.
  */
 import { KEY_HELP } from "./keys.js";
 import { createOverview } from "./overview.js";
 import type { Slide } from "./slide.js";
+import { createViewDialog, type View } from "./view.js";
 
 export interface ChromeActions {
   goTo(slide: number): void;
@@ -15,6 +16,8 @@ export interface ChromeActions {
   fullscreen(): void;
   /** The edits the reader made on slide n, for its thumbnail in the overview. */
   params(slide: number): Record<string, string>;
+  /** The theme and the back-row zoom, which the View dialog sets. */
+  view: View;
 }
 
 export interface Chrome {
@@ -30,6 +33,7 @@ export interface Chrome {
   openContents(): void;
   openGoto(): void;
   openHelp(): void;
+  openView(): void;
   closeDialogs(): void;
   dialogOpen(): boolean;
 }
@@ -42,12 +46,21 @@ export function createChrome(host: HTMLElement, slides: readonly Slide[], on: Ch
   host.innerHTML = `
     <header class="bar" role="navigation" aria-label="Deck">
       <button type="button" class="nav-title" title="Title page">B-Splines</button>
-      <button type="button" class="nav-contents" aria-haspopup="dialog" title="All slides (O)">Contents</button>
+      <button type="button" class="nav-contents" aria-haspopup="dialog" aria-label="Contents" title="All slides (O)"
+        ><span class="long">Contents</span><span class="short" aria-hidden="true">☰</span></button>
       <button type="button" class="nav-previous" aria-label="Previous (←)">◀</button>
       <span class="nav-page" aria-live="off"></span>
       <button type="button" class="nav-next" aria-label="Next (→)">▶</button>
-      <button type="button" class="nav-back" title="Go back to the slide you saw before">Go Back</button>
-      <button type="button" class="nav-fullscreen" title="Full screen (F)">Full Screen</button>
+      <button type="button" class="nav-back" aria-label="Go Back" title="Go back to the slide you saw before"
+        ><span class="long">Go Back</span><span class="short" aria-hidden="true">↩</span></button>
+      <button type="button" class="nav-fullscreen" aria-label="Full Screen" title="Full screen (F)"
+        ><span class="long">Full Screen</span
+        ><svg class="short" aria-hidden="true" viewBox="0 0 16 16" width="18" height="18"
+          ><path d="M1 5V1h4M11 1h4v4M15 11v4h-4M5 15H1v-4" fill="none" stroke="currentColor" stroke-width="2"
+        /></svg></button>
+      <button type="button" class="nav-view" aria-haspopup="dialog" aria-label="View"
+        title="Theme and size of the figure labels (T, + −)"
+        ><span class="long">View</span><span class="short" aria-hidden="true">◐</span></button>
       <button type="button" class="nav-help" aria-haspopup="dialog" title="Keys (?)">?</button>
     </header>
     <main class="viewport"><div class="stage"></div></main>
@@ -79,6 +92,7 @@ export function createChrome(host: HTMLElement, slides: readonly Slide[], on: Ch
   let current = 1;
   const overview = createOverview(host, slides, { goTo: (n) => on.goTo(n), params: (n) => on.params(n) });
   const contents = overview.dialog;
+  const viewDialog = createViewDialog(host, on.view);
   host.querySelectorAll<HTMLButtonElement>(".dialog-close").forEach((b) => {
     b.addEventListener("click", () => b.closest("dialog")!.close());
   });
@@ -98,6 +112,7 @@ export function createChrome(host: HTMLElement, slides: readonly Slide[], on: Ch
   $(".nav-back").addEventListener("click", () => on.back());
   $(".nav-fullscreen").addEventListener("click", () => on.fullscreen());
   $(".nav-help").addEventListener("click", () => chrome.openHelp());
+  $(".nav-view").addEventListener("click", () => chrome.openView());
 
   let toastTimer: ReturnType<typeof setTimeout> | undefined;
   const chrome: Chrome = {
@@ -130,8 +145,9 @@ export function createChrome(host: HTMLElement, slides: readonly Slide[], on: Ch
       gotoDialog.showModal();
     },
     openHelp: () => help.showModal(),
+    openView: () => viewDialog.open(),
     closeDialogs() {
-      for (const d of [contents, help, gotoDialog]) if (d.open) d.close();
+      for (const d of [contents, help, gotoDialog, viewDialog.dialog]) if (d.open) d.close();
     },
     dialogOpen: () => host.querySelector("dialog[open]") !== null,
   };

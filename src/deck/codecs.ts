@@ -58,7 +58,11 @@ export function textCodec<T>(o: TextCodec<T>): Codec<T> {
       const parsed = o.parse(text);
       if (!parsed.ok) return no(`${capital(o.what)} in this link ("${shorten(text)}") ${parsed.message}`);
       const checked = check(parsed.value);
-      return checked.ok ? checked : no(`${capital(o.what)} in this link ("${shorten(text)}") ${checked.message}`);
+      if (checked.ok) return checked;
+      // "... must be a number from 0 to 4." reads on from the value; a sentence of its own (the kernel's
+      // "0 is an end of the domain ...") follows a colon.
+      const joined = /^(is|are|must|has|have|cannot)\b/.test(checked.message) ? " " : " was refused: ";
+      return no(`${capital(o.what)} in this link ("${shorten(text)}")${joined}${checked.message}`);
     },
     encode: (value, name) => ({ [name]: o.format(value) }),
     check,

@@ -14,6 +14,7 @@ import type { MountedSlide, Slide, SlideEnv } from "./slide.js";
 import { slidePage } from "./slidePage.js";
 import { fitStage } from "./stage.js";
 import { stepControls, type StepControls } from "./stepControls.js";
+import { createView, formatZoom, themeName } from "./view.js";
 
 export interface DeckOptions {
   /** ?embed: no chrome, for an iframe. */
@@ -71,6 +72,11 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
 
   host.classList.add("deck");
   host.classList.toggle("embed", options.embed);
+  // The theme and the back-row zoom, the same in the deck's other windows (not in an embedded deck or one slide).
+  const view = createView(document.documentElement, {
+    search: location.search,
+    mirror: !options.embed && options.only === null,
+  });
   const chrome = createChrome(host, slides, {
     goTo: (slide) => go(moveTo(at, shape, slide, 0)),
     next: () => go(nextMove(at, shape)),
@@ -78,6 +84,7 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     back: () => goBack(),
     fullscreen: () => toggleFullscreen(),
     params: (slide) => mounted[slide - 1]?.view.params() ?? {},
+    view,
   });
   const addressListeners: ((hash: string) => void)[] = [];
   const screenKeys = new Map<ScreenKey, () => void>();
@@ -105,6 +112,8 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
       stateChanged: () => {
         const m = mounted[index];
         if (m?.reset) m.reset.disabled = m.view.isDefault();
+        // A valid state follows: a refusal shown before (a link's knot vector, say) is old news.
+        chrome.clearMessage();
         if (isCurrent()) location_.write(hashOf(at), "replace");
       },
       announce: (text) => chrome.announce(text),
@@ -182,6 +191,9 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
   function go(move: Move | null, animate = true, remember = true): void {
     if (move === null) return;
     const changed = move.to.slide !== at.slide;
+    // The deck moves (a key, the other window, an embedding page): the contents and dialogs close.
+    if (changed || move.to.step !== at.step) chrome.closeDialogs();
+    if (changed) chrome.clearMessage();
     if (changed && remember) visited.push(at.slide);
     at = move.to;
     show(at, animate && !changed);
@@ -204,6 +216,8 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
 
   /** An address the page did not write: a link, Back or Forward, a typed hash. */
   function visit(hash: string): void {
+    // The address changed: whatever it says, the contents and dialogs close on what it shows.
+    chrome.closeDialogs();
     const parsed = parseHash(hash, shape.steps);
     const refuse = (text: string) => {
       chrome.message(text);
@@ -213,7 +227,6 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     if (!parsed.ok) return refuse(`${parsed.message} Showing slide ${at.slide} instead.`);
     const { slide, step, params } = parsed.location;
     if (moveTo(at, shape, slide, step) === null) return refuse(`This page shows slide ${options.only} only.`);
-    chrome.closeDialogs();
     const changed = slide !== at.slide;
     // The link is the state: what it leaves out is the slide's default. A link whose state is
     // refused leaves what is on screen; only a first visit has nothing to leave, and shows the slide.
@@ -285,6 +298,18 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
         return ink.togglePen();
       case "clear":
         return ink.clear();
+      case "theme":
+        return chrome.announce(`Theme: ${themeName(view.cycleTheme())}.`);
+      case "larger":
+      case "smaller": {
+        const before = view.settings().zoom;
+        const zoom = view.zoomBy(action === "larger" ? 1 : -1);
+        return chrome.announce(
+          zoom === before
+            ? `Figure labels are at their ${action === "larger" ? "largest" : "smallest"}, ${formatZoom(zoom)}.`
+            : `Figure labels ${formatZoom(zoom)}.`,
+        );
+      }
       case "presenter":
       case "black":
       case "white":
@@ -294,6 +319,7 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
 
   visit(location.hash);
   if (!shown) show(at, false);
+  if (view.problem !== null) chrome.message(view.problem);
   // The deck is on screen (tests wait for this).
   host.dataset.ready = "true";
 

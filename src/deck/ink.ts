@@ -1,6 +1,6 @@
 /**
  * The pen and the laser pointer, drawn on an SVG layer above the slides, inside the stage: its
- * coordinates are stage pixels (1280x720, or 720x1280 upright), so a drawing scales with the
+ * coordinates are stage pixels (1280x720, or the upright stage), so a drawing scales with the
  * stage, and the layer prints nothing (it is part of the deck's screen, not of the slides).
  *
  * L: the laser, a red dot ringed in white that follows the pointer over the slide and leaves no

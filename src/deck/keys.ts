@@ -17,7 +17,11 @@ export type DeckAction =
   /** L: the laser pointer; D: the pen; C: clear the pen's drawing on this step. */
   | "laser"
   | "pen"
-  | "clear";
+  | "clear"
+  /** T: the next theme (light, dark, high contrast); + or = and -: figure labels and lines larger, smaller. */
+  | "theme"
+  | "larger"
+  | "smaller";
 
 export interface KeyLike {
   key: string;
@@ -80,6 +84,15 @@ export function actionOf(e: KeyLike): DeckAction | null {
     case "c":
     case "C":
       return "clear";
+    case "t":
+    case "T":
+      return "theme";
+    case "+":
+    case "=":
+      return "larger";
+    case "-":
+    case "_":
+      return "smaller";
     default:
       return null;
   }
@@ -98,5 +111,7 @@ export const KEY_HELP: readonly [string, string][] = [
   ["S", "presenter view, in a second window"],
   ["B  .  W", "black or white screen; any key returns"],
   ["L  D  C", "laser pointer, pen, clear the drawing"],
+  ["T", "theme: light, dark, high contrast (the View button has them all)"],
+  ["+  −", "figure labels and lines larger, smaller, for the back row"],
   ["Tab, then arrows", "move a control point (Shift: bigger moves)"],
 ];

@@ -13,33 +13,93 @@ const PRINT_ENV: SlideEnv = {
 
 /**
  * A slide's section (title and an empty body), and how to show it at `step`: built afresh, without
- * motion. Show it once the section is in the page, so that its figures are laid out.
+ * motion, with its controls as paper shows them (`asPrinted`). Show it once the section is in the
+ * page, so that its figures are laid out.
  */
 function printedSlide(spec: Slide, step: number, className: string): { section: HTMLElement; show: () => void } {
   const { page: section, body } = slidePage(spec.title, { tag: "section", className });
-  return { section, show: () => spec.mount(body, PRINT_ENV).show(step, false) };
+  return {
+    section,
+    show: () => {
+      spec.mount(body, PRINT_ENV).show(step, false);
+      asPrinted(body);
+    },
+  };
 }
 
 /**
- * The printed deck: one page per slide, and one per step of an animated slide (step 0 to the
- * last), each built afresh and shown at its step without motion. Replay from a known state is
- * what makes this possible: a page for step k is just show(k).
+ * A slide's controls as a printed page shows them: nothing to press or drag. A field prints what
+ * it holds as text (a knot vector, a degree), a slider its value ("t = 0.4"), a choice of radio
+ * buttons or a menu the one chosen; buttons, and fields left empty with their labels, are left
+ * out (deck.css hides every control inside the print root).
  */
-export function buildPrint(container: HTMLElement, slides: readonly Slide[]): number {
+function asPrinted(root: HTMLElement): void {
+  const text = (value: string) => {
+    const span = document.createElement("span");
+    span.className = "print-value";
+    span.textContent = value;
+    return span;
+  };
+  const gone = (el: Element | null) => el?.classList.add("print-gone");
+  root.querySelectorAll<HTMLInputElement>("input").forEach((input) => {
+    const labels = input.id === "" ? [] : [...root.querySelectorAll(`label[for="${input.id}"]`)];
+    switch (input.type) {
+      case "radio":
+      case "checkbox":
+        // The choice made is the label's text; the others are left out.
+        if (!input.checked) gone(input.closest("label"));
+        return;
+      case "range": {
+        // "t = 0.4": the slider's own output shows the value (as a fraction where it is one).
+        const output = input.parentElement?.querySelector("output")?.textContent ?? "";
+        input.after(text(output === "" ? `= ${input.value}` : "="));
+        return;
+      }
+      case "hidden":
+      case "button":
+      case "submit":
+      case "reset":
+        return;
+      default:
+        // "Knot vector [0, 0, 0, 2, 4, 4, 4]", "degree D = 3"; an empty field is left out with its label.
+        if (input.value.trim() === "") labels.forEach(gone);
+        else input.after(text(input.type === "number" ? `= ${input.value}` : input.value));
+    }
+  });
+  root.querySelectorAll("select").forEach((select) => {
+    select.after(text(select.selectedOptions[0]?.textContent ?? ""));
+  });
+  root.querySelectorAll("textarea").forEach((area) => {
+    if (area.value.trim() !== "") area.after(text(area.value));
+  });
+}
+
+/** The printed forms: every step of every slide (?print), or each slide at its last step (?print=slides). */
+export type PrintForm = "steps" | "slides";
+
+/**
+ * The printed deck: one page per slide, and with "steps" one per step of an animated slide (step 0
+ * to the last), each built afresh and shown at its step without motion; with "slides" one page per
+ * slide, at its last step. Replay from a known state is what makes this possible: a page for step
+ * k is just show(k).
+ */
+export function buildPrint(container: HTMLElement, slides: readonly Slide[], form: PrintForm = "steps"): number {
   container.replaceChildren();
   let pages = 0;
   slides.forEach((spec, i) => {
-    for (let step = 0; step <= spec.steps.length; step++) {
+    const last = spec.steps.length;
+    for (let step = form === "slides" ? last : 0; step <= last; step++) {
       const { section: page, show } = printedSlide(spec, step, "slide print-page");
-      page.setAttribute(
-        "aria-label",
-        `${spec.title}${spec.steps.length > 0 ? `, step ${step} of ${spec.steps.length}` : ""}`,
-      );
       const foot = document.createElement("footer");
       foot.className = "print-footer";
-      const name = step > 0 ? `: ${spec.steps[step - 1]}` : "";
-      const where = spec.steps.length > 0 ? ` · step ${step} of ${spec.steps.length}${name}` : "";
-      foot.textContent = `${i + 1} / ${slides.length}${where}`;
+      if (form === "slides") {
+        page.setAttribute("aria-label", `${spec.title}${last > 0 ? `, at its last step, ${last} of ${last}` : ""}`);
+        foot.textContent = `${i + 1} / ${slides.length}${last > 0 ? ` · its last step, ${last} of ${last}` : ""}`;
+      } else {
+        page.setAttribute("aria-label", `${spec.title}${last > 0 ? `, step ${step} of ${last}` : ""}`);
+        const name = step > 0 ? `: ${spec.steps[step - 1]}` : "";
+        foot.textContent = `${i + 1} / ${slides.length}${last > 0 ? ` · step ${step} of ${last}${name}` : ""}`;
+      }
       page.append(foot);
       container.append(page);
       show();

@@ -1,13 +1,13 @@
 /**
  * The channel between the windows of one deck (the audience's and the presenter's), same origin:
  * each tells the others where it is (the address: slide, step and edits), whether the screen is
- * blanked, the pen's drawing of a step and where the laser points. BroadcastChannel; where it is
+ * blanked, the pen's drawing of a step, where the laser points, and the theme and zoom. BroadcastChannel; where it is
  * missing (or the page has an opaque origin) the deck simply runs alone.
  */
 export interface Stroke {
   /** CSS colour of the pen. */
   colour: string;
-  /** Points in stage pixels (1280x720, or 720x1280 upright). */
+  /** Points in stage pixels (1280x720, or the upright stage). */
   points: readonly (readonly [number, number])[];
 }
 
@@ -17,6 +17,8 @@ export type DeckMessage =
   /** The drawing of one step ("slide/step"), whole. */
   | { kind: "ink"; key: string; strokes: readonly Stroke[] }
   | { kind: "laser"; at: readonly [number, number] | null }
+  /** The theme and the back-row zoom (view.ts), chosen in one window. */
+  | { kind: "view"; theme: string; zoom: number }
   /** A window that opens asks the others where they are. */
   | { kind: "hello" };
 

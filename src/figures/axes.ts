@@ -5,14 +5,17 @@ import { r2, type G } from "./frame.js";
 export interface AxesOptions {
   x: ScaleLinear<number, number>;
   y: ScaleLinear<number, number>;
-  /** Where to put the x ticks (math units); default: the scale's own ticks. */
-  xTicks?: readonly number[];
+  /** Where to put the x ticks (math units), or how to find them at each draw; default: the scale's own ticks. */
+  xTicks?: readonly number[] | (() => readonly number[]);
   yTicks?: readonly number[] | number;
   xLabel?: string;
   yLabel?: string;
 }
 
-/** A horizontal axis at y = 0 (or the bottom) and a vertical one at the left, with ticks. */
+/**
+ * A horizontal axis at y = 0 (or the bottom) and a vertical one at the left, with ticks. The labels
+ * stand off the axes by fractions of an em, so they keep clear of them at any label size.
+ */
 export function axes(g: G, o: AxesOptions): { draw(): void } {
   const group = g.append("g").attr("class", "axes");
   return {
@@ -21,7 +24,7 @@ export function axes(g: G, o: AxesOptions): { draw(): void } {
       const [ya, yb] = o.y.domain() as [number, number];
       const yZero = r2(o.y(Math.min(Math.max(0, Math.min(ya, yb)), Math.max(ya, yb))));
       const [yBottom, yTop] = o.y.range() as [number, number];
-      const xTicks = o.xTicks ?? o.x.ticks(6);
+      const xTicks = (typeof o.xTicks === "function" ? o.xTicks() : o.xTicks) ?? o.x.ticks(6);
       const yTicks = typeof o.yTicks === "number" || o.yTicks === undefined ? o.y.ticks(o.yTicks ?? 4) : o.yTicks;
       group
         .selectAll("line.axis-x")
@@ -47,7 +50,8 @@ export function axes(g: G, o: AxesOptions): { draw(): void } {
         .join("text")
         .attr("class", "tick-x")
         .attr("x", (v) => r2(o.x(v)))
-        .attr("y", yZero + 16)
+        .attr("y", yZero)
+        .attr("dy", "1.1em")
         .attr("text-anchor", "middle")
         .text((v) => formatFraction(v));
       group
@@ -55,8 +59,10 @@ export function axes(g: G, o: AxesOptions): { draw(): void } {
         .data(yTicks)
         .join("text")
         .attr("class", "tick-y")
-        .attr("x", x0 - 6)
-        .attr("y", (v) => r2(o.y(v)) + 4)
+        .attr("x", x0)
+        .attr("dx", "-0.4em")
+        .attr("y", (v) => r2(o.y(v)))
+        .attr("dy", "0.35em")
         .attr("text-anchor", "end")
         .text((v) => formatFraction(v));
       group
@@ -64,8 +70,10 @@ export function axes(g: G, o: AxesOptions): { draw(): void } {
         .data(o.yLabel === undefined ? [] : [o.yLabel])
         .join("text")
         .attr("class", "axis-label-y")
-        .attr("x", x0 + 6)
-        .attr("y", yTop + 12)
+        .attr("x", x0)
+        .attr("dx", "0.4em")
+        .attr("y", yTop)
+        .attr("dy", "1em")
         .text((d) => d);
       group
         .selectAll("text.axis-label-x")
@@ -73,7 +81,8 @@ export function axes(g: G, o: AxesOptions): { draw(): void } {
         .join("text")
         .attr("class", "axis-label-x")
         .attr("x", x1)
-        .attr("y", yZero - 6)
+        .attr("y", yZero)
+        .attr("dy", "-0.4em")
         .attr("text-anchor", "end")
         .text((d) => d);
     },

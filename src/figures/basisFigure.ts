@@ -11,6 +11,8 @@ export interface BasisFigureOptions {
   /** The text alternative until the slide describes the figure (default: none). */
   label?: string;
   yTicks: readonly number[];
+  /** Where to put the x ticks, from the knot vector drawn (default: the scale's own ticks). */
+  xTicks?: (knots: readonly number[], degree: number) => readonly number[];
   yLabel: string;
   /** Layers of the slide's own, under the basis functions (over the axes) and over them. */
   under?: readonly string[];
@@ -30,6 +32,8 @@ export interface BasisFigure {
 }
 
 export function basisFigure(parent: HTMLElement, o: BasisFigureOptions): BasisFigure {
+  /** The knot vector of the last draw, for the ticks. */
+  let drawn: { knots: readonly number[]; degree: number } = { knots: [0, 1], degree: 1 };
   const f = frame(parent, {
     width: o.width,
     height: o.height,
@@ -39,7 +43,13 @@ export function basisFigure(parent: HTMLElement, o: BasisFigureOptions): BasisFi
     layers: ["axes", ...(o.under ?? []), "basis", ...(o.over ?? [])],
     margin: o.margin,
   });
-  const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yTicks: o.yTicks, yLabel: o.yLabel });
+  const ax = axes(f.layer("axes"), {
+    x: f.x,
+    y: f.y,
+    yTicks: o.yTicks,
+    yLabel: o.yLabel,
+    ...(o.xTicks === undefined ? {} : { xTicks: () => o.xTicks!(drawn.knots, drawn.degree) }),
+  });
   const graph = basisGraph(f.layer("basis"), {
     x: f.x,
     y: f.y,
@@ -51,6 +61,7 @@ export function basisFigure(parent: HTMLElement, o: BasisFigureOptions): BasisFi
     graph,
     draw(knots, degree, style) {
       f.x.domain([knots[0]!, knots[knots.length - 1]!]);
+      drawn = { knots, degree };
       ax.draw();
       return graph.draw(knots, degree, style);
     },

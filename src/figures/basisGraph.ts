@@ -66,8 +66,7 @@ export function basisGraph(g: G, o: BasisGraphOptions): BasisGraph {
             .on("mouseleave blur", () => o.onFocus?.(null));
         })
         .each(function (l) {
-          // The style's classes, leaving focus and dim (set by highlight) alone.
-          if (style.classOf === undefined) return;
+          // The style's classes and dash pattern, leaving focus and dim (set by highlight) alone.
           const keep = ["focus", "dim"].filter((c) => this.classList.contains(c));
           this.setAttribute("class", [classesOf("basis", style, l.i), ...keep].join(" "));
         })

@@ -27,18 +27,23 @@ export interface PointerDragOptions {
   end?(moved: boolean): void;
   /** Pixels the pointer must travel before a press is a drag, not a click (default 3). */
   clickDistance?: number;
+  /** The element the pointer presses, if not el itself (a larger, unseen hit target over it). */
+  target?: SVGElement;
 }
 
 /**
  * Makes an element inside an SVG draggable with d3-drag: the primary mouse button, a pen or a
  * touch (each followed to the end of its gesture, wherever it goes, as a pointer capture would).
  * The element takes the focus, so the arrow keys go on from there; it is marked data-drag (the
- * deck's swipe leaves it alone) and has the class `dragging` while it is dragged. A drag further
+ * deck's swipe leaves it alone) and has the class `dragging` while it is dragged (and the document
+ * `drag-active`, so that no text is selected). A drag further
  * than clickDistance swallows the click that follows it.
  */
 export function pointerDrag(el: SVGElement, o: PointerDragOptions): void {
   const distance = o.clickDistance ?? 3;
+  const target = o.target ?? el;
   el.setAttribute("data-drag", "");
+  target.setAttribute("data-drag", "");
   let from: PixelPoint = { x: 0, y: 0 };
   let moved = false;
   const behaviour = drag<SVGElement, unknown>()
@@ -48,6 +53,8 @@ export function pointerDrag(el: SVGElement, o: PointerDragOptions): void {
       from = { x: e.x, y: e.y };
       moved = false;
       el.classList.add("dragging");
+      // While a drag lasts, no text of the page is selected (deck.css, .drag-active), wherever the pointer goes.
+      document.documentElement.classList.add("drag-active");
       el.focus({ preventScroll: true });
       o.start?.();
     })
@@ -58,11 +65,12 @@ export function pointerDrag(el: SVGElement, o: PointerDragOptions): void {
     })
     .on("end", () => {
       el.classList.remove("dragging");
+      document.documentElement.classList.remove("drag-active");
       o.end?.(moved);
     });
   // d3-drag also sets touch-action and the tap colour inline; deck.css sets them for [data-drag].
-  select(el).call(behaviour).style("touch-action", null).style("-webkit-tap-highlight-color", null);
-  if (el.getAttribute("style") === "") el.removeAttribute("style");
+  select(target).call(behaviour).style("touch-action", null).style("-webkit-tap-highlight-color", null);
+  if (target.getAttribute("style") === "") target.removeAttribute("style");
 }
 
 /** The unit direction of an arrow key (y up, as in math), or null for any other key. */

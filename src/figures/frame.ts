@@ -39,6 +39,7 @@ export function frame(parent: HTMLElement, o: FrameOptions): Frame {
     .attr("role", "img")
     .attr("aria-label", o.label)
     .classed("clip", o.clip === true);
+  keepUnits(svg.node()!, o.width);
   const x = scaleLinear()
     .domain(o.x)
     .range([m.left, o.width - m.right]);
@@ -66,6 +67,26 @@ export function frame(parent: HTMLElement, o: FrameOptions): Frame {
       svg.attr("aria-label", text);
     },
   };
+}
+
+/**
+ * Each figure's `--u`: its SVG units per CSS pixel of the stage, so that CSS can size labels and
+ * strokes in pixels whatever the viewBox (`font-size: calc(var(--label) * var(--u))`). One
+ * observer for all figures; a figure out of view (no width) keeps its last value.
+ */
+const widths = new WeakMap<Element, number>();
+let sizes: ResizeObserver | undefined;
+function keepUnits(svg: SVGSVGElement, viewBoxWidth: number): void {
+  if (typeof ResizeObserver === "undefined") return;
+  widths.set(svg, viewBoxWidth);
+  sizes ??= new ResizeObserver((entries) => {
+    for (const e of entries) {
+      const w = e.contentBoxSize?.[0]?.inlineSize ?? e.contentRect.width;
+      const vb = widths.get(e.target);
+      if (w > 0 && vb !== undefined) (e.target as SVGSVGElement).style.setProperty("--u", (vb / w).toFixed(3));
+    }
+  });
+  sizes.observe(svg);
 }
 
 /** Pixel coordinates rounded to 0.01, so that rendered SVG is stable and small. */

@@ -1,4 +1,4 @@
-import { breakpoints, distinctKnots, type Spline } from "../kernel/index.js";
+import { basis, breakpoints, distinctKnots, evaluateMany, greville, type Spline } from "../kernel/index.js";
 import { axes } from "./axes.js";
 import { vertically, type Constraint } from "./constrain.js";
 import { formatFraction } from "./fraction.js";
@@ -8,7 +8,7 @@ import { sub } from "./knotAxis.js";
 import { piecewiseGraph } from "./piecewiseGraph.js";
 import type { PieceStyle } from "./pieceStyle.js";
 import { draggablePoints, pointLayer, type PointLayer, type PointStyle } from "./points.js";
-import { overGreville } from "./xy.js";
+import { overGreville, type XY } from "./xy.js";
 
 /** The layers of a function figure, back to front (the slide's own follow them). */
 export type FunctionLayer = "axes" | "breaks" | "graph" | "polygon";
@@ -19,9 +19,22 @@ interface FunctionFigureCommon {
   yDomain: [number, number];
   /** Draw the control polygon over the Greville abscissae (default true). */
   polygon?: boolean;
+  /**
+   * Where the points stand: the control values over their Greville abscissae, joined by the
+   * polygon ("polygon", the default), or on the graph itself at the same abscissae, without
+   * edges ("graph": for a slide before the control polygon is introduced). Dragging a point on
+   * the graph pulls the graph there: its control value changes so that f follows the pointer.
+   */
+  handles?: "polygon" | "graph";
   /** Which derivative to draw (0: f). */
   order?: number;
   yLabel?: string;
+  /** Where to put the x ticks, from the spline drawn (default: the scale's own ticks). */
+  xTicks?: (spline: Spline) => readonly number[];
+  /** Where to put the y ticks, or about how many (default 4). */
+  yTicks?: readonly number[] | number;
+  /** Name the breakpoint lines alpha_1, alpha_2, ... (default true). */
+  breakLabels?: boolean;
   margin?: { top: number; right: number; bottom: number; left: number };
   /** More layers, drawn above the graph and the polygon, for the slide's own marks. */
   layers?: readonly string[];
@@ -78,30 +91,60 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
     layers: ["axes", "breaks", ...(o.under ?? []), "graph", "polygon", ...(o.layers ?? [])],
     margin: o.margin ?? { top: 14, right: 16, bottom: 26, left: 40 },
   });
-  const ax = axes(f.layer("axes"), { x: f.x, y: f.y, yLabel: o.yLabel ?? "f", yTicks: 4 });
+  const ax = axes(f.layer("axes"), {
+    x: f.x,
+    y: f.y,
+    yLabel: o.yLabel ?? "f",
+    yTicks: o.yTicks ?? 4,
+    ...(o.xTicks === undefined ? {} : { xTicks: () => (current === null ? [] : o.xTicks!(current)) }),
+  });
   const graph = piecewiseGraph(f.layer("graph"), { x: f.x, y: f.y, order: o.order ?? 0, ...o.pieces });
   let current: Spline | null = null;
+  const onGraph = o.handles === "graph";
   const style: PointStyle = {
-    labelOf: (i, p) => `control value ${i + 1} at ξ${sub(i + 1)} = ${formatFraction(p[0])}: ${p[1].toFixed(2)}`,
+    labelOf: onGraph
+      ? (_, p) => `the graph of f at t = ${formatFraction(p[0])}: ${p[1].toFixed(2)}`
+      : (i, p) => `control value ${i + 1} at ξ${sub(i + 1)} = ${formatFraction(p[0])}: ${p[1].toFixed(2)}`,
     ...o.points,
+  };
+  /** The points as drawn: over the Greville abscissae, at the control values or on the graph. */
+  const pointsOf = (spline: Spline): XY[] => {
+    const at = overGreville(spline);
+    if (!onGraph) return at;
+    const f = evaluateMany(
+      spline,
+      at.map((p) => p[0]),
+    );
+    return at.map((p, i): XY => [p[0], f[i]!]);
+  };
+  /** The control values that put f(ξᵢ) at y, changing only value i (kept within the figure's range). */
+  const pulled = (spline: Spline, i: number, y: number): number[] => {
+    const values = spline.points.map((p) => p[0]!);
+    if (!onGraph) return values.map((v, j) => (j === i ? y : v));
+    const xi = greville(spline.knots, spline.degree)[i]!;
+    const weight = basis(spline.knots, spline.degree, xi)[i]!;
+    const now = evaluateMany(spline, [xi])[0]!;
+    const [lo, hi] = [Math.min(...o.yDomain), Math.max(...o.yDomain)];
+    return values.map((v, j) => (j === i ? Math.min(hi, Math.max(lo, v + (y - now) / weight)) : v));
   };
   const layer = f.layer("polygon");
   let polygon: PointLayer | null = null;
   if (o.polygon !== false) {
     if (o.readonly === true) {
       // Values only to look at carry no names unless the slide gives them.
-      polygon = pointLayer(layer, { x: f.x, y: f.y, ...o.points });
+      polygon = pointLayer(layer, { x: f.x, y: f.y, edges: !onGraph, ...o.points });
     } else {
       const on = o;
       polygon = draggablePoints(layer, {
         x: f.x,
         y: f.y,
+        edges: !onGraph,
         ...style,
         labelOf: style.labelOf!,
         constrain: on.constrain ?? vertically({ y: o.yDomain }),
         onMove(i, to) {
           if (current === null) return;
-          on.onChange(current.points.map((p, j) => (j === i ? to[1] : p[0]!)));
+          on.onChange(pulled(current, i, to[1]));
         },
         onEnd: () => on.onEnd?.(),
       });
@@ -130,11 +173,13 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
         g.querySelector("line")!.setAttribute("y2", String(y1));
         const t = g.querySelector("text")!;
         t.setAttribute("x", String(r2(f.x(l.a))));
-        t.setAttribute("y", String(y1 - 2));
-        t.textContent = `α${sub(l.i + 1)}`;
+        // Above the plot, an em off its top, whatever the label's size.
+        t.setAttribute("y", String(y1));
+        t.setAttribute("dy", "-0.35em");
+        t.textContent = o.breakLabels === false ? "" : `α${sub(l.i + 1)}`;
       });
       graph.draw(spline, d.pieces);
-      polygon?.draw(overGreville(spline), d.points);
+      polygon?.draw(pointsOf(spline), d.points);
     },
   };
 }

@@ -1,11 +1,18 @@
 import { readNumber } from "../deck/codecs.js";
 
+/** The insert field: its form, and a way to take back its refusal once something else was inserted. */
+export interface InsertField {
+  element: HTMLFormElement;
+  /** Clears the field's refusal (a knot inserted another way, or the state reset). */
+  clear(): void;
+}
+
 /**
  * The keyboard's way to insert a knot: a field for t and a button, next to the clickable axis.
  * `insert` takes the number (the slide's state checks it) and returns a refusal or null; the
- * field shows the refusal beside itself, in words.
+ * field shows the refusal right under itself, in words, until the next knot is inserted.
  */
-export function insertField(parent: HTMLElement, insert: (t: number) => string | null): HTMLElement {
+export function insertField(parent: HTMLElement, insert: (t: number) => string | null): InsertField {
   const form = document.createElement("form");
   form.className = "insert-field";
   const id = `insert-${++fields}`;
@@ -29,7 +36,13 @@ export function insertField(parent: HTMLElement, insert: (t: number) => string |
     input.setAttribute("aria-invalid", String(problem !== null));
   });
   parent.append(form);
-  return form;
+  return {
+    element: form,
+    clear() {
+      message.textContent = "";
+      input.setAttribute("aria-invalid", "false");
+    },
+  };
 }
 
 let fields = 0;

@@ -4,6 +4,8 @@ import { formatFraction } from "./fraction.js";
 import { r2, type G } from "./frame.js";
 import { groups } from "./groups.js";
 import { tween } from "./motion.js";
+import { keepPlaced, placeLabel } from "./labelSpot.js";
+import { labelPlace } from "./points.js";
 import type { XY } from "./xy.js";
 
 export interface InsertionFrame {
@@ -13,6 +15,11 @@ export interface InsertionFrame {
   after: readonly XY[];
   /** The kernel's trace: which old points each new one combines, with which weight. */
   weights: readonly InsertionWeight[];
+  /**
+   * The whole new polygon, when `after` shows only some of its points (those of `weights`): labels
+   * placed "outside" keep off its corners, point `w.index` of it.
+   */
+  outline?: readonly XY[];
 }
 
 /** Parts of an insertion to show or hide (their visibility attribute); those not named are left as they are. */
@@ -21,6 +28,29 @@ export interface InsertionVisibility {
   newPolygon?: boolean;
 }
 
+export interface InsertionLayerOptions {
+  x: ScaleLinear<number, number>;
+  y: ScaleLinear<number, number>;
+  /** Label the new points (default true); false draws no labels at all. */
+  labels?: boolean;
+  /**
+   * The label of new point `w.index` (default: the weights of a true combination, "1/2·p2 + 1/2·p3",
+   * and nothing for a point that is an old one); "" for none.
+   */
+  labelOf?: (w: InsertionWeight) => string;
+  /**
+   * Where a label goes: "above" its point (default), or "outside" the corner the new polygon makes
+   * there, away from its neighbours (where the curve is not: it runs inside the polygon's corners).
+   */
+  place?: "above" | "outside";
+}
+
+/** The default label of a new point: its weights, for a true combination. */
+export const weightsLabel = (w: InsertionWeight): string =>
+  w.left === w.right
+    ? ""
+    : `${formatFraction(1 - w.weight)}·p${w.left + 1} + ${formatFraction(w.weight)}·p${w.right + 1}`;
+
 /**
  * One knot insertion drawn from the kernel's trace: the old polygon dashed, the new one solid;
  * each new point that is a true combination slides from its left old neighbour into place along
@@ -28,7 +58,7 @@ export interface InsertionVisibility {
  */
 export function insertionLayer(
   g: G,
-  o: { x: ScaleLinear<number, number>; y: ScaleLinear<number, number>; labels?: boolean },
+  o: InsertionLayerOptions,
 ): {
   draw(frame: InsertionFrame | null, ms: number, visible?: InsertionVisibility): void;
 } {
@@ -42,6 +72,7 @@ export function insertionLayer(
       if (visible.oldPolygon !== undefined) oldLine.attr("visibility", visibility(visible.oldPolygon));
       if (visible.newPolygon !== undefined) newLine.attr("visibility", visibility(visible.newPolygon));
       if (frame === null) {
+        keepPlaced(g.node()!.ownerSVGElement, "insertion-labels", () => undefined);
         oldLine.attr("points", "");
         newLine.attr("points", "");
         points.selectAll("*").remove();
@@ -67,15 +98,34 @@ export function insertionLayer(
           .attr("cx", (d) => r2(o.x(d.from[0])))
           .attr("cy", (d) => r2(o.y(d.from[1])));
       tween(circles, ms, { cx: (d) => r2(o.x(d.at[0])), cy: (d) => r2(o.y(d.at[1])) });
-      sel
-        .select("text")
-        .attr("x", (d) => r2(o.x(d.at[0])))
-        .attr("y", (d) => r2(o.y(d.at[1]) - 14))
-        .text((d) =>
-          o.labels === false || !d.mixed
-            ? ""
-            : `${formatFraction(1 - d.w.weight)}·p${d.w.left + 1} + ${formatFraction(d.w.weight)}·p${d.w.right + 1}`,
-        );
+      const labelOf = o.labelOf ?? weightsLabel;
+      const texts = sel.select<SVGTextElement>("text").text((d) => (o.labels === false ? "" : labelOf(d.w)));
+      if (o.place === "outside") {
+        const outline = frame.outline ?? frame.after;
+        const pixels = outline.map((p): XY => [o.x(p[0]), o.y(p[1])]);
+        const nodes = texts.nodes();
+        const circleNodes = circles.nodes();
+        const place = () => {
+          const placed = new Set<SVGTextElement>();
+          texts.each(function (d, i) {
+            // Off the corner the new polygon makes here, then round it to where nothing is in the way.
+            const k = frame.outline === undefined ? i : d.w.index;
+            const p = pixels[k]!;
+            const far = labelPlace(pixels, k, 100);
+            const prefer: XY = [(far.x - p[0]) / 100, (far.y - p[1]) / 100];
+            placeLabel(this, [o.x(d.at[0]), o.y(d.at[1])], {
+              prefer,
+              clear: 9,
+              skip: (t) => nodes.includes(t) && !placed.has(t),
+              // The new points may still be sliding into place: they are in the way where they end.
+              skipCircle: (c) => circleNodes.includes(c),
+              points: data.map((e): [XY, number] => [[o.x(e.at[0]), o.y(e.at[1])], 6]),
+            });
+            placed.add(this);
+          });
+        };
+        keepPlaced(g.node()!.ownerSVGElement, "insertion-labels", place);
+      } else texts.attr("x", (d) => r2(o.x(d.at[0]))).attr("y", (d) => r2(o.y(d.at[1]) - 14));
     },
   };
 }

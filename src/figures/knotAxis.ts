@@ -15,6 +15,8 @@ export interface KnotAxisOptions {
   defects?: boolean;
   /** Called with the parameter clicked on the axis (for inserting knots). */
   onPick?(t: number): void;
+  /** Write each knot's value under the line (default true). */
+  values?: boolean;
 }
 
 /**
@@ -66,7 +68,9 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
         .attr("width", r2(o.x(b) - o.x(a)))
         .attr("y", y - 40)
         .attr("height", 56);
-      const defects = new Map(breakpoints(knots, degree).map((bp) => [bp.value, bp]));
+      // Defects only where they are written: so a knot vector of the general form (ends of
+      // multiplicity under D, see the kernel's KnotOptions) can be drawn too.
+      const defects = new Map(o.defects === true ? breakpoints(knots, degree).map((bp) => [bp.value, bp]) : []);
       const stack = groups(
         stacks,
         "knot",
@@ -78,6 +82,7 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
         (r) => String(r.value),
       )
         .attr("transform", (r) => `translate(${r2(o.x(r.value))},${y})`)
+        .attr("role", "img")
         .attr("aria-label", (r) => `knot ${formatFraction(r.value)}, multiplicity ${r.multiplicity}`)
         .classed("end-knot", (_r, i) => show.ends === true && (i === 0 || i === runs.length - 1));
       stack
@@ -92,10 +97,12 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
         .select("text.knot-value")
         .attr("y", 20)
         .attr("text-anchor", "middle")
-        .text((r) => formatFraction(r.value));
+        .text((r) => (o.values === false ? "" : formatFraction(r.value)));
       stack
         .select("text.knot-defect")
-        .attr("y", 38)
+        // One line under the knot value, in ems: the two never overlap, whatever the label size.
+        .attr("y", 20)
+        .attr("dy", "1.2em")
         .attr("text-anchor", "middle")
         .text((r) => {
           const bp = defects.get(r.value);

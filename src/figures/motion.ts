@@ -32,3 +32,40 @@ export function tween<E extends BaseType, D>(
   };
   t.end().then(done, done);
 }
+
+/**
+ * Calls frame(k) for k rising from 0 to 1 over `ms` milliseconds, once per animation frame, and
+ * last with k = 1 (only that when ms is 0): for a figure that the kernel must compute again at
+ * each frame (a curve whose knots move). It counts as a tween while it runs (data-animating).
+ * Returns a function that stops it at once, at k = 1.
+ */
+export function animate(ms: number, frame: (k: number) => void): () => void {
+  if (ms <= 0 || typeof requestAnimationFrame !== "function") {
+    frame(1);
+    return () => undefined;
+  }
+  active++;
+  document.documentElement.dataset.animating = "true";
+  let running = true;
+  let start: number | null = null;
+  const finish = () => {
+    if (!running) return;
+    running = false;
+    frame(1);
+    active = Math.max(0, active - 1);
+    if (active === 0) document.documentElement.dataset.animating = "false";
+  };
+  const tick = (now: number) => {
+    if (!running) return;
+    start ??= now;
+    const k = Math.min(1, (now - start) / ms);
+    if (k >= 1) finish();
+    else {
+      frame(k);
+      requestAnimationFrame(tick);
+    }
+  };
+  frame(0);
+  requestAnimationFrame(tick);
+  return finish;
+}

@@ -29,8 +29,18 @@ export function parameterMarker(
     .attr("tabindex", 0)
     .attr("role", "slider")
     .attr("aria-label", `the parameter ${name}`);
+  // What a finger can hit: the triangle and its label, and at least 44 px on a phone (in em of the label size).
+  handle
+    .append("rect")
+    .attr("class", "parameter-hit")
+    .attr("x", "-1.8em")
+    .attr("y", "-0.7em")
+    .attr("width", "3.6em")
+    .attr("height", "3.6em")
+    .attr("fill", "transparent");
   handle.append("path").attr("d", "M0,0 L-9,16 L9,16 Z");
-  const label = handle.append("text").attr("y", 32).attr("text-anchor", "middle");
+  // Its name under the triangle, an em below it whatever the label size.
+  const label = handle.append("text").attr("y", 16).attr("dy", "1em").attr("text-anchor", "middle");
   let current = 0;
   const clamp = (t: number) => {
     const [lo, hi] = o.x.domain() as [number, number];

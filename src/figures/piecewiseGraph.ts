@@ -41,7 +41,7 @@ export function piecewiseGraph(g: G, o: PiecewiseGraphOptions): { draw(spline: S
       g.selectAll<SVGPathElement, (typeof pieces)[number]>("path.piece")
         .data(pieces)
         .join("path")
-        .attr("class", (_p, i) => classesOf("piece", style, i))
+        .attr("class", (_p, i) => classesOf("piece", style, i, o.colourOffset))
         .attr("stroke", (_p, i) => strokeOf(style, i, o.colourOffset))
         .attr("d", (p) =>
           polylinePath(

@@ -106,6 +106,8 @@ function pointLayerCore(g: G, o: PointLayerOptions, interactive: DraggablePoints
   const radius = o.radius ?? 7;
   const edges = g.append("polyline").attr("class", `polygon ${o.className ?? ""}`.trim());
   const handles = g.append("g").attr("class", "handles");
+  // Over the points one can drag, a larger unseen circle each that a finger can hit (deck.css sizes it).
+  const hits = interactive === null ? null : g.append("g").attr("class", "handle-hits").attr("aria-hidden", "true");
   let texts: G | null = null;
   let current: readonly XY[] = [];
   let style: PointStyle = o;
@@ -126,6 +128,26 @@ function pointLayerCore(g: G, o: PointLayerOptions, interactive: DraggablePoints
     const [cx, cy] = pixel(p);
     el.setAttribute("cx", String(cx));
     el.setAttribute("cy", String(cy));
+  }
+
+  /** The hit circles, one over each point. */
+  function placeHits(points: readonly XY[]): void {
+    if (hits === null || interactive === null) return;
+    const nodes = handles.selectAll<SVGCircleElement, XY>("circle").nodes();
+    const sel = hits
+      .selectAll<SVGCircleElement, XY>("circle")
+      .data(points)
+      .join((enter) =>
+        enter
+          .append("circle")
+          .attr("class", "handle-hit")
+          .each(function (_p, i) {
+            bind(nodes[i]!, i, interactive, this);
+          }),
+      );
+    sel.each(function (p) {
+      place(this, p);
+    });
   }
 
   /** The text labels, all of them or those of the given points. */
@@ -151,13 +173,14 @@ function pointLayerCore(g: G, o: PointLayerOptions, interactive: DraggablePoints
       .text((d) => d.text);
   }
 
-  function bind(el: SVGCircleElement, i: number, on: DraggablePointsOptions): void {
+  function bind(el: SVGCircleElement, i: number, on: DraggablePointsOptions, hit: SVGCircleElement): void {
     const constrain = on.constrain ?? ((_i: number, p: XY) => p);
     const move = (to: XY) => on.onMove(i, constrain(i, to, current));
     pointerDrag(el, {
       origin: () => ({ x: Number(el.getAttribute("cx")), y: Number(el.getAttribute("cy")) }),
       move: (to) => move([o.x.invert(to.x), o.y.invert(to.y)]),
       end: () => on.onEnd?.(i),
+      target: hit,
     });
     el.addEventListener("keydown", (e) => {
       const dir = arrowDirection(e.key);
@@ -201,15 +224,13 @@ function pointLayerCore(g: G, o: PointLayerOptions, interactive: DraggablePoints
                 .attr("tabindex", 0)
                 .attr("role", "button")
                 .attr("aria-roledescription", "draggable point")
-                .attr("data-drag", "")
-                .each(function (_p, i) {
-                  bind(this, i, interactive);
-                }),
+                .attr("data-drag", ""),
         )
         .each(function (p, i) {
           place(this, p);
           restyle(this, i, p, highlighted);
         });
+      placeHits(points);
       drawTexts();
     },
     update(points, index) {
@@ -220,6 +241,8 @@ function pointLayerCore(g: G, o: PointLayerOptions, interactive: DraggablePoints
       if (el === undefined || p === undefined) return;
       select(el).datum(p);
       place(el, p);
+      const hit = hits?.selectAll<SVGCircleElement, XY>("circle").nodes()[index];
+      if (hit !== undefined) place(hit, p);
       restyle(el, index, p, new Set(style.highlight ?? []));
       drawTexts([index - 1, index, index + 1]);
     },

@@ -22,6 +22,16 @@ export const PIECEWISE: { readonly knots: readonly number[]; readonly degree: nu
 };
 export const PIECEWISE_VALUES: readonly number[] = [0.6, 2.6, 1.2, 2.8, 0.4, 1.6, 2.4];
 
+/**
+ * Control values of a Bézier function of degree n, for Greville Abscissa (page 12): low and high in
+ * turn, so that the polygon over the points i/n stands apart from its curve.
+ */
+export function bezierValues(n: number): number[] {
+  return Array.from({ length: n + 1 }, (_, i) =>
+    i % 2 === 0 ? 0.3 + 0.15 * ((i / 2) % 2) : 0.95 - 0.12 * (((i - 1) / 2) % 2),
+  );
+}
+
 /** The cubic Bézier polygon of Re-Cap and The de Casteljau procedure (pages 13, 14). */
 export const RECAP_POINTS: readonly XY[] = [
   [0.5, 0.5],

@@ -46,7 +46,7 @@ export const title = defineSlide({
     root.classList.add("title-slide");
     root.innerHTML = `
       <p class="author">Milind Sohoni</p>
-      <p class="hint">Press <kbd>→</kbd> or <kbd>Space</kbd> to step through, <kbd>O</kbd> for the contents,
+      <p class="hint caption">Press <kbd>→</kbd> or <kbd>Space</kbd> to step through, <kbd>O</kbd> for the contents,
         <kbd>?</kbd> for every key. Drag the points.</p>`;
     const fig = planeFigure(block(root, "div", { className: "title-figure" }), {
       width: 1000,

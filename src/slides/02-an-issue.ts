@@ -90,7 +90,7 @@ export const anIssue = defineSlide({
     // The reader has moved a point, so the last step no longer shows the demonstration's move.
     moved: flag({ what: `the value of "moved"` }),
   },
-  layout: { columns: "figure" },
+  layout: { columns: "even" },
   build({ text, figure, state, set }) {
     paras(text, [
       "Suppose we are to model a long curve with many convolutions. How does the Bézier paradigm do?",
@@ -113,13 +113,13 @@ export const anIssue = defineSlide({
     const levelsLayer = f.layer("levels");
     const levelsOf = casteljauLevels(levelsLayer, { x: f.x, y: f.y, r: 2.5 });
     const chartFrame = frame(chartHolder, {
-      width: 420,
-      height: 150,
+      width: 540,
+      height: 190,
       x: [2, MAX_POINTS],
       y: [0, 1],
       label: "",
       layers: ["bars"],
-      margin: { top: 8, right: 8, bottom: 30, left: 8 },
+      margin: { top: 6, right: 14, bottom: 56, left: 14 },
     });
     const chart = chartFrame.layer("bars");
 
@@ -187,10 +187,10 @@ export const anIssue = defineSlide({
         .domain([0, COUNTS[COUNTS.length - 1]!.cost])
         .range([chartFrame.y(0), chartFrame.y(1)]);
       const bars = chart
-        .selectAll<SVGRectElement, (typeof COUNTS)[number]>("rect.bar")
+        .selectAll<SVGRectElement, (typeof COUNTS)[number]>("rect.cost-bar")
         .data(COUNTS)
         .join("rect")
-        .attr("class", "bar");
+        .attr("class", "cost-bar");
       // The bars grow when the step is reached (from 0 when tweened; at once otherwise).
       if (!visible) bars.attr("y", cy(0)).attr("height", 0);
       tween(bars, visible ? ms : 0, {
@@ -200,14 +200,29 @@ export const anIssue = defineSlide({
         height: (d) => r2(visible ? cy(0) - cy(d.cost) : 0),
       });
       bars.classed("current", (d) => d.points === n + 1);
+      // Under the bars: how many control points (the first, the middle and the last bar), then what they count.
+      const base = cy(0);
+      const ticks = [2, (2 + MAX_POINTS) / 2, MAX_POINTS];
       chart
-        .selectAll("text.chart-label")
-        .data([0])
+        .selectAll<SVGTextElement, number>("text.chart-tick")
+        .data(visible ? ticks : [])
         .join("text")
-        .attr("class", "chart-label")
-        .attr("x", 8)
-        .attr("y", 140)
-        .text(`interpolations per point of the curve, for 2 to ${MAX_POINTS} control points: now ${n + 1}`);
+        .attr("class", "chart-label chart-tick")
+        .attr("text-anchor", "middle")
+        .attr("x", (k) => r2(cx(k)))
+        .attr("y", r2(base))
+        .attr("dy", "1.1em")
+        .text((k) => String(k));
+      chart
+        .selectAll("text.chart-title")
+        .data(visible ? [0] : [])
+        .join("text")
+        .attr("class", "chart-label chart-title")
+        .attr("text-anchor", "middle")
+        .attr("x", r2((cx(2) + cx(MAX_POINTS)) / 2))
+        .attr("y", r2(base))
+        .attr("dy", "2.3em")
+        .text(`interpolations per point, for 2 to ${MAX_POINTS} control points`);
       chartFrame.describe(
         "A bar chart: de Casteljau's interpolations per point grow as n(n+1)/2, from 1 for 2 control points " +
           `to ${COUNTS[COUNTS.length - 1]!.cost} for ${MAX_POINTS}; this curve has ${n + 1}.`,
@@ -251,9 +266,16 @@ export const anIssue = defineSlide({
       f.show("curve", step.from("Option 1: one Bézier curve"));
       const construction = deCasteljau(shown, S);
       const perPoint = construction.interpolations;
+      // The equations stay on one line each.
+      const equation = (text: string) =>
+        Object.assign(document.createElement("span"), { className: "equation", textContent: text });
       cost.replaceChildren(
-        `${p.length} control points, degree n = ${n}: de Casteljau takes n(n+1)/2 = ${perPoint} interpolations ` +
-          `per point, ${(perPoint * (SAMPLES + 1)).toLocaleString("en")} for the ${SAMPLES + 1} points drawn.`,
+        `${p.length} control points, `,
+        equation(`degree n = ${n}`),
+        ": de Casteljau takes ",
+        equation(`n(n+1)/2 = ${perPoint}`),
+        ` interpolations per point, ${(perPoint * (SAMPLES + 1)).toLocaleString("en")} for the ${SAMPLES + 1} ` +
+          "points drawn.",
       );
 
       // de Casteljau's levels at s = 1/2, from the kernel's construction.

@@ -2,11 +2,12 @@ import { defineSlide } from "../deck/slide.js";
 import { constrainToBox } from "../figures/constrain.js";
 import { curveLayer } from "../figures/curve.js";
 import { r2 } from "../figures/frame.js";
+import { sub } from "../figures/knotAxis.js";
 import { pieceColour } from "../figures/palette.js";
 import { PLANE_BOX, planeFrame } from "../figures/planeFrame.js";
 import { draggablePoints } from "../figures/points.js";
 import { xy, type XY } from "../figures/xy.js";
-import { derivativeAt } from "../kernel/index.js";
+import { derivativeAt, evaluate } from "../kernel/index.js";
 import { bezierSpline, planePoints } from "../lecture/index.js";
 import { block, paras, toolbar } from "./layout.js";
 
@@ -80,11 +81,11 @@ export const option2 = defineSlide({
   state: {
     p: planePoints(DEFAULT),
   },
-  layout: { columns: "figure", dense: true },
+  layout: { columns: "even", dense: true },
   build({ text, figure, state, set }) {
     paras(text, [
       "Option 2: several Bézier curves $C_1, C_2, C_3$ joined end to end at $p_1, \\ldots, p_4$.",
-      ["A good option, except that continuity at the junction points poses some problems.", "C⁰: shared end points"],
+      "A good option, except that continuity at the junction points poses some problems.",
       [
         "$C^0$-continuity is easy to impose: make the last control point of $C_1$ the first of $C_2$. Here they " +
           "are one point, so dragging keeps $C^0$.",
@@ -101,12 +102,12 @@ export const option2 = defineSlide({
         "C¹ needs collinear neighbours, in proportion",
       ],
     ]);
-    const status = block(text, "ul", {
-      className: "junction-status",
-      from: "C¹ needs collinear neighbours, in proportion",
+    const f = planeFrame(figure, {
+      width: 720,
+      height: 440,
+      layers: ["curves", "tangents", "names", "polygon"],
+      margin: { top: 24, right: 24, bottom: 24, left: 24 },
     });
-
-    const f = planeFrame(figure, { width: 720, height: 420, layers: ["curves", "tangents", "polygon", "labels"] });
     const pieces = [0, 1, 2].map((i) =>
       curveLayer(f.layer("curves").append("g"), { x: f.x, y: f.y, samplesPerSpan: 64, className: `piece-${i}` }),
     );
@@ -115,6 +116,8 @@ export const option2 = defineSlide({
       y: f.y,
       constrain: constrainToBox(PLANE_BOX),
       classOf: (i) => (i % 3 === 0 ? "junction" : null),
+      // The junctions carry their names, as the text writes them.
+      textOf: (i) => (i % 3 === 0 ? `p${sub(i / 3 + 1)}` : null),
       labelOf: (i, p) =>
         `${i % 3 === 0 ? `junction point p${i / 3 + 1}` : `control point ${i + 1}`} ` +
         `at (${p[0].toFixed(2)}, ${p[1].toFixed(2)})`,
@@ -123,13 +126,17 @@ export const option2 = defineSlide({
     const tools = toolbar(
       figure,
       JUNCTIONS.map((j): [string, () => void, string] => [
-        `Make C¹ at p${j + 1}`,
+        `Make C¹ at p${sub(j + 1)}`,
         () => makeC1(j),
-        `Move the point after p${j + 1} to mirror the one before it`,
+        `Move the point after p${sub(j + 1)} to mirror the one before it`,
       ]),
     );
     tools.dataset.from = "C¹ needs collinear neighbours, in proportion";
     const message = block(tools, "span", { className: "knot-message", role: "status" });
+    const status = block(figure, "ul", {
+      className: "junction-status caption",
+      from: "C¹ needs collinear neighbours, in proportion",
+    });
 
     /** Mirrors the point before junction j through it, as the point after it: C¹ there. */
     function makeC1(j: number): void {
@@ -139,8 +146,8 @@ export const option2 = defineSlide({
       const mirror: XY = [2 * at[0] - before[0], 2 * at[1] - before[1]];
       if (!inBox(mirror)) {
         message.textContent =
-          `The mirror of the point before p${j + 1} falls outside the figure, at ${fmt(mirror)}: ` +
-          `drag that point closer to p${j + 1} first.`;
+          `The mirror of the point before p${sub(j + 1)} falls outside the figure, at ${fmt(mirror)}: ` +
+          `drag that point closer to p${sub(j + 1)} first.`;
         return;
       }
       const problem = set({ p: ps.map((p, k) => (k === 3 * j + 1 ? mirror : p)) });
@@ -172,15 +179,29 @@ export const option2 = defineSlide({
         .attr("y1", (a) => r2(f.y(a.from[1])))
         .attr("x2", (a) => r2(f.x(a.from[0] + a.d[0] / 3)))
         .attr("y2", (a) => r2(f.y(a.from[1] + a.d[1] / 3)));
-      const labels = [0, 1, 2, 3].map((j) => ({ j, at: p[3 * j]! }));
-      f.layer("labels")
-        .selectAll<SVGTextElement, (typeof labels)[number]>("text.junction-label")
-        .data(labels)
+      // Each curve's name off its middle, on the side away from its inner control points.
+      const names = [0, 1, 2].map((i) => {
+        const mid = xy(evaluate(piece(p, i), 0.5));
+        const [a, b] = [p[3 * i + 1]!, p[3 * i + 2]!];
+        const pull: XY = [(a[0] + b[0]) / 2 - mid[0], (a[1] + b[1]) / 2 - mid[1]];
+        // Away from the inner points, in pixels (y down): an em and a bit past the curve.
+        const dx = f.x(mid[0] + pull[0]) - f.x(mid[0]);
+        const dy = f.y(mid[1] + pull[1]) - f.y(mid[1]);
+        const len = Math.max(1e-9, Math.hypot(dx, dy));
+        return { i, x: f.x(mid[0]), y: f.y(mid[1]), ux: -dx / len, uy: -dy / len };
+      });
+      f.layer("names")
+        .selectAll<SVGTextElement, (typeof names)[number]>("text.bezier-name")
+        .data(names)
         .join("text")
-        .attr("class", "junction-label")
-        .attr("x", (l) => r2(f.x(l.at[0]) + 10))
-        .attr("y", (l) => r2(f.y(l.at[1]) + 20))
-        .text((l) => `p${l.j + 1}`);
+        .attr("class", "bezier-name")
+        .attr("text-anchor", "middle")
+        .attr("dominant-baseline", "central")
+        .attr("x", (n) => r2(n.x))
+        .attr("y", (n) => r2(n.y))
+        .attr("dx", (n) => `${(1.3 * n.ux).toFixed(2)}em`)
+        .attr("dy", (n) => `${(1.3 * n.uy).toFixed(2)}em`)
+        .text((n) => `C${sub(n.i + 1)}`);
       const verdicts = JUNCTIONS.map((j) => {
         const { left, right } = tangents(p, j);
         return { j, c: continuityOf(left, right), left, right };
@@ -189,7 +210,7 @@ export const option2 = defineSlide({
         .map(
           ({ j, c, left, right }) =>
             `<li data-junction="${j + 1}" data-continuity="${c}">` +
-            `At p${j + 1}: ${WORDS[c]} ${fmt(left)} and ${fmt(right)}</li>`,
+            `At p${sub(j + 1)}: ${WORDS[c]} ${fmt(left)} and ${fmt(right)}</li>`,
         )
         .join("");
       f.describe(

@@ -44,15 +44,15 @@ export const piecewisePicture = defineSlide({
     panel has a jump at 1. At the other breakpoint, 2, it is $C^2$: there $f''$ has no jump, only $f'''$ may
     jump.
 
-    Misconception: the eye sees only $C^1$; smooth-looking is not smooth to every order. Drag the control
-    values: the values and slopes keep meeting at $\\alpha_2$ whatever you do, the second derivative never does,
+    Misconception: the eye sees only $C^1$; smooth-looking is not smooth to every order. Drag the dots on
+    the graph: the values and slopes keep meeting at $\\alpha_2$ whatever you do, the second derivative never does,
     because the knot vector, not the picture, decides the continuity.
   `,
   steps: ["f", "Its derivative f′", "Its second derivative f″", "At α₂: C⁰ and C¹"],
   state: {
     v: controlValues(PIECEWISE_VALUES, Y),
   },
-  layout: { columns: "figure", dense: true },
+  layout: { columns: "even", dense: true },
   build({ text, figure, set }) {
     paras(text, [
       "Notice that $f$ appears to be $C^0$-continuous at $\\alpha_2$ and $C^1$-continuous at $\\alpha_2$.",
@@ -60,37 +60,56 @@ export const piecewisePicture = defineSlide({
     ]);
     const table = block(text, "table", { className: "limits", from: "At α₂: C⁰ and C¹" });
     const verdict = para(text, "", { from: "At α₂: C⁰ and C¹", className: "caption" });
-    para(
-      text,
-      "Drag the control values of $f$: the values and slopes still meet at $\\alpha_2$, " +
-        "the second derivative does not.",
-      "At α₂: C⁰ and C¹",
-    );
 
-    const margin = { top: 12, right: 16, bottom: 22, left: 40 };
+    // The same margins in every panel, so that the breakpoint lines run on from one to the next.
+    const margin = { top: 30, right: 20, bottom: 30, left: 48 };
     const top = functionFigure(figure, {
       width: 700,
-      height: 200,
+      height: 250,
       yDomain: Y,
       margin,
+      handles: "graph",
       onChange: (v) => {
         message.textContent = set({ v }) ?? "";
       },
     });
     // Each derivative panel in a box of its own, shown from its step (render scales it to what it shows).
+    // The α's and the t axis are named once, on f's panel.
     const derivatives = PANELS.map(({ order, most, from }) =>
       functionFigure(block(figure, "div", { from }), {
         width: 700,
-        height: 150,
+        height: 170,
         yDomain: [-most, most],
-        margin,
+        margin: { ...margin, top: 28, bottom: 12 },
         polygon: false,
         order,
-        yLabel: ORDERS[order],
+        // The panel's name stands over its axis, where f's panel names α₁: off the curves.
+        yLabel: "",
+        yTicks: 3,
+        xTicks: () => [],
+        breakLabels: false,
         readonly: true,
+        layers: ["name"],
       }),
     );
+    derivatives.forEach((panel, i) => {
+      const f = panel.frame;
+      f.layer("name")
+        .append("text")
+        .attr("class", "axis-name")
+        .attr("text-anchor", "middle")
+        .attr("x", f.x.range()[0]!)
+        .attr("y", f.y.range()[1]!)
+        .attr("dy", "-0.35em")
+        .text(ORDERS[PANELS[i]!.order]);
+    });
     const message = block(figure, "div", { className: "state-message", role: "status" });
+    para(
+      figure,
+      "Drag the dots on the graph of $f$: the values and slopes still meet at $\\alpha_2$, " +
+        "the second derivative does not.",
+      { from: "At α₂: C⁰ and C¹", className: "caption" },
+    );
 
     return ({ v }) => {
       const s = functionSpline(PIECEWISE, v);
@@ -112,8 +131,8 @@ export const piecewisePicture = defineSlide({
           `<td>${fixed(l.right)}</td><td>${agree(l) ? "equal" : `jumps by ${fixed(l.right - l.left)}`}</td></tr>`,
       );
       table.innerHTML =
-        `<thead><tr><th scope="col">α₂ = ${alpha2}</th><th scope="col">left, p₁</th>` +
-        `<th scope="col">right, p₂</th><th scope="col"></th></tr></thead><tbody>${rows.join("")}</tbody>`;
+        `<thead><tr><th scope="col">at α₂ = ${alpha2}</th><th scope="col">p₁</th>` +
+        `<th scope="col">p₂</th><th scope="col"></th></tr></thead><tbody>${rows.join("")}</tbody>`;
       const highest = limits.filter(agree).length - 1;
       verdict.textContent =
         `So f is C${sup(highest)} at α₂ and no more: its knot appears ${at.multiplicity} times ` +
@@ -123,7 +142,7 @@ export const piecewisePicture = defineSlide({
       top.frame.describe(
         `The graph of f, a piece-wise cubic on [${formatFraction(alphas[0]!)}, ` +
           `${formatFraction(alphas[alphas.length - 1]!)}] with breakpoints ${inner}; ` +
-          `${v.length} control values can be dragged.`,
+          `its graph can be dragged at ${v.length} points.`,
       );
       derivatives[0]!.frame.describe(
         `The graph of f′: at α₂ = ${alpha2} it ${agree(limits[1]!) ? "has no jump" : "jumps"}.`,

@@ -3,7 +3,7 @@ import { defineSlide } from "../deck/slide.js";
 import { axes } from "../figures/axes.js";
 import { vertically, type Constraint } from "../figures/constrain.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
-import { frame } from "../figures/frame.js";
+import { frame, r2 } from "../figures/frame.js";
 import { pieceColour } from "../figures/palette.js";
 import { polylinePath } from "../figures/paths.js";
 import { pieceSamples, piecewiseGraph } from "../figures/piecewiseGraph.js";
@@ -56,6 +56,8 @@ export const defect = defineSlide({
   },
   layout: { columns: "even", dense: true },
   build({ text, figure, set, state }) {
+    // Before the question, what the figure shows; the question takes its place.
+    const setting = para(text, "Two pieces $p_1$ and $p_2$ of a piece-wise polynomial meet at $\\alpha_2$.");
     paras(text, [
       [
         "Question: what is the maximum $k$ so that $p_1$ and $p_2$ are $C^k$-continuous at $\\alpha_2$?",
@@ -73,8 +75,26 @@ export const defect = defineSlide({
         DEFINED,
       ],
     ]);
+    para(
+      text,
+      "Corrected: the lecture writes the defect “at $\\alpha_1$” and the last relation as " +
+        "$P_1^D(\\alpha_1) = p_2^D(\\alpha_2)$; both are at $\\alpha_2$.",
+      { from: DEFINED, className: "correction" },
+    );
+
+    const f = frame(figure, {
+      width: 620,
+      height: 290,
+      x: X,
+      y: Y,
+      label: "",
+      layers: ["axes", "extension", "graph", "names", "polygon"],
+      margin: { top: 34, right: 20, bottom: 30, left: 44 },
+      clip: true,
+    });
+    const legend = para(figure, "", { className: "caption" });
     const group = ++groups;
-    const controls = block(text, "div", { className: "defect-controls", from: DEFINED, role: "radiogroup" });
+    const controls = block(figure, "div", { className: "defect-controls", from: DEFINED, role: "radiogroup" });
     controls.setAttribute("aria-labelledby", `defect-label-${group}`);
     const caption = document.createElement("span");
     caption.id = `defect-label-${group}`;
@@ -93,35 +113,20 @@ export const defect = defineSlide({
       controls.append(" ", label);
       return { d, radio };
     });
-    const message = block(text, "div", { className: "state-message", from: DEFINED, role: "status" });
-    const table = block(text, "table", { className: "limits", from: DEFINED });
-    para(
-      text,
-      "Corrected: the lecture writes the defect “at $\\alpha_1$” and the last relation as " +
-        "$P_1^D(\\alpha_1) = p_2^D(\\alpha_2)$; both are at $\\alpha_2$: " +
-        "$p_1^{(D)}(\\alpha_2) = p_2^{(D)}(\\alpha_2)$.",
-      { from: DEFINED, className: "correction" },
-    );
-
-    const f = frame(figure, {
-      width: 620,
-      height: 400,
-      x: X,
-      y: Y,
-      label: "",
-      layers: ["axes", "extension", "graph", "polygon"],
-      margin: { top: 16, right: 16, bottom: 26, left: 40 },
-      clip: true,
-    });
+    const message = block(figure, "div", { className: "state-message", from: DEFINED, role: "status" });
+    const table = block(figure, "table", { className: "limits", from: DEFINED });
     axes(f.layer("axes"), { x: f.x, y: f.y, xTicks: [0, 0.5, 1, 1.5, 2], yLabel: "f" }).draw();
     const graph = piecewiseGraph(f.layer("graph"), { x: f.x, y: f.y, order: 0, samples: 60 });
     /** Set by render: the step where p_2's free coefficients can be dragged has been reached. */
     let dragging = false;
     /** Set by render: the defect the figure shows. */
     let shown = 1;
+    // The coefficients as dots, without a polygon (the lecture comes to control polygons later), shown when
+    // they can be dragged.
     const polygon = draggablePoints(f.layer("polygon"), {
       x: f.x,
       y: f.y,
+      edges: false,
       constrain: freeOnly(() => dragging),
       labelOf: (i, p) =>
         i > D
@@ -140,7 +145,12 @@ export const defect = defineSlide({
     const ts = Array.from({ length: 121 }, (_, i) => X[0] + ((X[1] - X[0]) * i) / 120);
 
     return ({ d: chosen, free }, step) => {
+      setting.hidden = step.from("The question");
       dragging = step.from("Drag p₂'s free coefficients");
+      f.show("polygon", dragging);
+      legend.textContent =
+        "Each cubic goes on past its own interval as a thin dashed line." +
+        (dragging ? " Drag p₂'s free coefficients, the coloured dots; p₁'s, in grey, stay." : "");
       // The defect shown: 2 before the answer (a C¹ join), 0 for the answer, then the reader's.
       const answer = "The answer: D, and p₁ = p₂";
       const d = step.before(answer) ? 2 : step.is(answer) ? 0 : chosen;
@@ -167,6 +177,23 @@ export const defect = defineSlide({
         .attr("d", (l) => l.d);
       graph.draw(spline);
       polygon.draw(overGreville(spline));
+      // The names of the pieces over their intervals, and α₂ between them, above the plot.
+      const top = f.y.range()[1]!;
+      const names = [
+        { x: (X[0] + DEFECT_AT) / 2, text: "p₁", className: "piece-tag" },
+        { x: DEFECT_AT, text: "α₂", className: "break-label" },
+        { x: (DEFECT_AT + X[1]) / 2, text: "p₂", className: "piece-tag" },
+      ];
+      f.layer("names")
+        .selectAll<SVGTextElement, (typeof names)[number]>("text")
+        .data(names)
+        .join("text")
+        .attr("class", (n) => n.className)
+        .attr("text-anchor", "middle")
+        .attr("x", (n) => r2(f.x(n.x)))
+        .attr("y", top)
+        .attr("dy", "-0.4em")
+        .text((n) => n.text);
       // Derivatives 0..D at alpha_2 from both sides, from the kernel.
       const rows = [0, 1, 2, 3].map((order) => {
         const s = pieceSamples(spline, order, 2);

@@ -45,15 +45,18 @@ export const freeDimensions = defineSlide({
     block(text, "p", { className: "caption" }).innerHTML =
       "The data D, α and dᵢ are written as one knot vector: see " +
       `<a href="${linkTo("Knot Vector")}">Knot Vector</a>. ` +
-      "Change it below and the count replays.";
+      "Type another knot vector in the field above the figure, or choose " +
+      `${VALID_EXAMPLES.map((e) => e.name)
+        .join(", ")
+        .replace(/, (?=[^,]*$)/, " or ")} there, and the count replays.`;
 
     const field = knotField(figure, {
       examples: VALID_EXAMPLES,
       label: "Knot vector",
       input: (knots) => setAndReplay({ knots }),
     });
-    const f = knotFrame(figure, { height: 330, layers: ["axis", "boxes"] });
-    const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: 70, defects: true });
+    const f = knotFrame(figure, { height: 300, layers: ["axis", "boxes"] });
+    const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: 60, defects: true });
 
     return ({ knots: value }, step, how) => {
       field.show(value, how.cause === "load");
@@ -84,29 +87,41 @@ export const freeDimensions = defineSlide({
       g.select("rect")
         .attr("x", (b) => r2(b.x0 + 3))
         .attr("width", (b) => r2(Math.max(8, b.x1 - b.x0 - 6)))
-        .attr("y", 120)
+        .attr("y", 128)
         .attr("height", 110)
         .attr("rx", 8)
         .attr("fill", (b) => pieceColour(b.i));
       g.select("text.brings")
         .attr("x", (b) => r2((b.x0 + b.x1) / 2))
-        .attr("y", 172)
+        .attr("y", 180)
         .attr("text-anchor", "middle")
         .text((b) => `+${b.brings}`);
       g.select("text.why")
         .attr("x", (b) => r2((b.x0 + b.x1) / 2))
-        .attr("y", 200)
+        .attr("y", 208)
         .attr("text-anchor", "middle")
         .text((b) => `p${sub(b.i + 1)}: ${b.why}`);
       g.select("text.total")
         .attr("x", (b) => r2((b.x0 + b.x1) / 2))
-        .attr("y", 262)
+        .attr("y", 238)
+        .attr("dy", "1.4em")
         .attr("text-anchor", "middle")
         .text((b) => `= ${b.total}`);
       const terms = [String(degree + 1), ...count.junctions.map((j) => String(j.defect))];
-      sum.textContent =
-        `Here: ${terms.join(" + ")} = ${count.dimension}, which is m − D + 1 = ` +
-        `${knots.length} − ${degree} + 1 = ${dimension(knots, degree)}.`;
+      // Each equation on one line: a line break never falls inside one.
+      const equation = (text: string) => {
+        const span = document.createElement("span");
+        span.className = "equation";
+        span.textContent = text;
+        return span;
+      };
+      sum.replaceChildren(
+        "Here: ",
+        equation(`${terms.join(" + ")} = ${count.dimension}`),
+        ", which is ",
+        equation(`m − D + 1 = ${knots.length} − ${degree} + 1 = ${dimension(knots, degree)}`),
+        ".",
+      );
       const counted = boxes
         .filter((b) => b.shown)
         .map((b) => `p${b.i + 1} brings ${b.brings}, total ${b.total}`)

@@ -5,11 +5,13 @@ import { knotAxis } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
 import { tex } from "../figures/math.js";
 import { breakpoints, checkKnots, dimension, knotRuns } from "../kernel/index.js";
-import { EXAMPLES, O, knotState } from "../lecture/index.js";
+import { D_AS_PRINTED, EXAMPLES, O, knotState } from "../lecture/index.js";
 import { block, bullets, para } from "./layout.js";
 
 /** The pixel height of the knot axis line; the stacks of dots rise above it, 12 pixels a dot. */
 const BASE = 92;
+/** The knot figure's height: the axis, its knot values and the defects under it. */
+const HEIGHT = 140;
 
 export const knotVector = defineSlide({
   title: "Knot Vector",
@@ -64,20 +66,25 @@ export const knotVector = defineSlide({
         "meet $C^{D-d}$.",
       "Breakpoints and their defects",
     );
-    const table = block(text, "table", { className: "examples-table", from: "The lecture's examples" });
-    para(
-      text,
-      "Correction: the lecture prints D = [0,0,0,1,2,2,3,4,4] as “degree 3 and length 10”. It has 9 entries, " +
-        "and its last knot occurs only twice, so it breaks the second rule; the checker refuses it.",
-      { from: "The lecture's examples", className: "correction" },
-    );
 
     const field = knotField(figure, { examples: EXAMPLES, input: (knots) => set({ knots }) });
-    const f = knotFrame(block(figure, "div"), { height: 150, layers: ["rule", "axis"] });
+    const f = knotFrame(block(figure, "div"), { height: HEIGHT, layers: ["rule", "axis"] });
     const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: BASE, defects: true });
     const ruleLine = f.layer("rule").append("line").attr("class", "rule-line");
     const ruleLabel = f.layer("rule").append("text").attr("class", "rule-label");
-    const meaning = block(figure, "dl", { className: "meaning" });
+    // What the knot vector on the axis means; at the last step the table of the lecture's examples takes its place.
+    const meaning = block(figure, "dl", { className: "meaning details" });
+    const table = block(figure, "table", { className: "examples-table", from: "The lecture's examples" });
+    // The checker's verdict on D as printed, in the lecture's terms.
+    const why = checkKnots(D_AS_PRINTED.knots, D_AS_PRINTED.degree)
+      .map((p) => p.message)
+      .join(" ");
+    const correction = para(
+      figure,
+      `Correction: the lecture prints D as “degree 3 and length 10”. It has ${D_AS_PRINTED.knots.length} ` +
+        `entries, and ${why.charAt(0).toLowerCase()}${why.slice(1)} It breaks the second rule.`,
+      { from: "The lecture's examples", className: "correction" },
+    );
 
     // The lecture's examples and the checker's verdict on each: the same at every step and state.
     const rows = EXAMPLES.map((ex) => {
@@ -85,8 +92,8 @@ export const knotVector = defineSlide({
       const found = () => breakpoints(ex.knots, ex.degree).map((b) => `${formatFraction(b.value)} (d=${b.defect})`);
       const verdict =
         problems.length > 0
-          ? `<td colspan="2" class="refused">${problems.map((p) => p.message).join(" ")}</td>`
-          : `<td>${found().join(", ") || "none"}</td><td>${dimension(ex.knots, ex.degree)}</td>`;
+          ? `<td colspan="2" class="refused">not a knot vector</td>`
+          : `<td class="bps">${found().join(", ") || "none"}</td><td>${dimension(ex.knots, ex.degree)}</td>`;
       return (
         `<tr><th scope="row">${ex.name.replace(" (as printed)", "")}</th>` +
         `<td class="knots">[${ex.knots.join(",")}]</td><td>${ex.knots.length}</td>${verdict}</tr>`
@@ -95,10 +102,20 @@ export const knotVector = defineSlide({
     table.innerHTML =
       `<thead><tr><th scope="col"></th><th scope="col">knot vector</th><th scope="col">m</th>` +
       `<th scope="col">breakpoints</th><th scope="col">dim</th></tr></thead><tbody>${rows.join("")}</tbody>`;
+    const rowOf = [...table.querySelectorAll("tbody tr")];
 
     return ({ knots: value }, step, how) => {
       field.show(value, how.cause === "load");
       const { knots, degree } = value;
+      const examples = step.from("The lecture's examples");
+      meaning.hidden = examples;
+      table.hidden = correction.hidden = !examples;
+      // The example on the axis is marked in the table.
+      EXAMPLES.forEach((ex, i) => {
+        const same =
+          ex.degree === degree && ex.knots.length === knots.length && ex.knots.every((k, j) => k === knots[j]);
+        rowOf[i]!.classList.toggle("shown", same);
+      });
       const runs = knotRuns(knots);
       const [low, high] = [runs[0]!.value, runs[runs.length - 1]!.value];
       f.x.domain([low, high]);

@@ -1,8 +1,19 @@
 import { fixed } from "../figures/fraction.js";
 import { defineSlide } from "../deck/slide.js";
-import { functionFigure } from "../figures/functionFigure.js";
+import { vertically } from "../figures/constrain.js";
+import { r2 } from "../figures/frame.js";
+import { functionFigure, type FunctionFigure } from "../figures/functionFigure.js";
+import { sub } from "../figures/knotAxis.js";
+import { overGreville } from "../figures/xy.js";
 import { tex } from "../figures/math.js";
-import { countDimension, polynomialPieces, type Relation } from "../kernel/index.js";
+import {
+  countDimension,
+  evaluateMany,
+  polynomialPieces,
+  type PolynomialPiece,
+  type Relation,
+  type Spline,
+} from "../kernel/index.js";
 import { SMALL, SMALL_VALUES, controlValues, functionSpline } from "../lecture/index.js";
 import { block, para, paras } from "./layout.js";
 
@@ -17,6 +28,45 @@ function relationTex(r: Relation): string {
       .filter((t): t is string => t !== null)
       .join(" + ");
   return `${side("a")} = ${side("b")}`;
+}
+
+/**
+ * Writes p₁, p₂ (as the text names the pieces) beside the middle of each piece's graph, on the side away from
+ * the control polygon there, so that a name sits on neither; near the top or bottom of the plot it takes the
+ * other side.
+ */
+function nameThePieces(fig: FunctionFigure, s: Spline, pieces: readonly PolynomialPiece[]): void {
+  const { x, y } = fig.frame;
+  const [bottom, top] = y.range() as [number, number];
+  const polygon = overGreville(s);
+  const polygonAt = (t: number) => {
+    const i = Math.max(0, polygon.findIndex(([xi], j) => j > 0 && xi >= t) - 1);
+    const [[x0, y0], [x1, y1]] = [polygon[i]!, polygon[i + 1]!];
+    return x1 === x0 ? y0 : y0 + ((y1 - y0) * (t - x0)) / (x1 - x0);
+  };
+  const spots = pieces.map((piece, k) => {
+    const [a, b] = piece.interval;
+    const m = (a + b) / 2;
+    // The graph's highest and lowest points under the name's width.
+    const values = evaluateMany(s, [m - (b - a) / 8, m, m + (b - a) / 8]);
+    const high = y(Math.max(...values));
+    const low = y(Math.min(...values));
+    const room = 36;
+    const polygonAbove = polygonAt(m) > values[1]!;
+    const below = polygonAbove ? low + room < bottom : high - room < top;
+    return { name: `p${sub(k + 1)}`, x: r2(x(m)), y: r2(below ? low : high), below };
+  });
+  fig.frame
+    .layer("names")
+    .selectAll<SVGTextElement, (typeof spots)[number]>("text.piece-name")
+    .data(spots)
+    .join("text")
+    .attr("class", "piece-name")
+    .attr("text-anchor", "middle")
+    .attr("x", (d) => d.x)
+    .attr("y", (d) => d.y)
+    .attr("dy", (d) => (d.below ? "1.4em" : "-0.6em"))
+    .text((d) => d.name);
 }
 
 export const smallExample = defineSlide({
@@ -73,37 +123,47 @@ export const smallExample = defineSlide({
         `of $V$ is ${count.unknowns} − ${count.relations} = ${count.dimension}.`,
       { from: "dim V = 6 − 2 = 4", className: "count-sum" },
     );
-    const live = para(text, "", { from: "Six unknowns", className: "caption" });
 
     const fig = functionFigure(figure, {
       width: 620,
-      height: 380,
-      yDomain: RANGE,
+      height: 400,
+      // Room over the top tick for the breakpoints' names; the control values stay within RANGE.
+      yDomain: [RANGE[0], RANGE[1] + 0.3],
+      constrain: vertically({ y: RANGE }),
+      margin: { top: 30, right: 16, bottom: 26, left: 40 },
+      layers: ["names"],
       onChange(v) {
         message.textContent = set({ v }) ?? "";
       },
     });
-    para(
-      figure,
-      `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics stay ` +
-        "joined, with equal slope, at 1.",
-      { className: "caption" },
-    );
+    // What the figure is; the number of free parameters is the last step's result, so it waits for it.
+    const caption = para(figure, "", { className: "caption" });
+    // The coefficients of the two pieces, and each relation read with them once the text has stated it.
+    const live = block(figure, "p", { from: "Six unknowns", className: "caption live" });
     const message = block(figure, "p", { className: "knot-message", role: "status" });
 
-    return ({ v }) => {
+    return ({ v }, step) => {
       const s = functionSpline(SMALL, v);
       fig.draw(s);
-      const [p1, p2] = polynomialPieces(s);
+      const pieces = polynomialPieces(s);
+      const [p1, p2] = pieces;
+      nameThePieces(fig, s, pieces);
       const a = p1!.coefficients.map((c) => c[0]!);
       const b = p2!.coefficients.map((c) => c[0]!);
       const lhs = (r: Relation, x: number[]) => r.coefficients.reduce((acc, c, j) => acc + c * x[j]!, 0);
       // Three decimals, after snapping float noise: the two sides of a relation print alike, and never "-0.000".
       const n = (x: number) => fixed(x, 3);
-      live.innerHTML =
-        `Now ${tex(`a = (${a.map(n).join(", ")})`)} and ${tex(`b = (${b.map(n).join(", ")})`)}: ` +
-        `${tex(relationTex(slope))} reads ${n(lhs(slope, a))} = ${n(lhs(slope, b))}, and ` +
-        `${tex(relationTex(value))} reads ${n(lhs(value, a))} = ${n(lhs(value, b))}.`;
+      const reads = (r: Relation) => `${tex(relationTex(r))} reads ${n(lhs(r, a))} = ${n(lhs(r, b))}`;
+      const coefficients = `Now ${tex(`a = (${a.map(n).join(", ")})`)} and ${tex(`b = (${b.map(n).join(", ")})`)}`;
+      live.innerHTML = step.from("Relation (ii): the values agree at 1")
+        ? `${coefficients}: ${reads(slope)}, and ${reads(value)}.`
+        : step.from("Relation (i): the slopes agree at 1")
+          ? `${coefficients}: ${reads(slope)}.`
+          : `${coefficients}.`;
+      caption.textContent = step.from("dim V = 6 − 2 = 4")
+        ? `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics ` +
+          "stay joined, with equal slope, at 1."
+        : "A member of V: drag its control values up and down.";
       fig.frame.describe(
         `A function in V([0,0,1,2,2]): p1 = ${a.map(n).join(" + ")} t-powers on [0, 1], p2 = ` +
           `${b.map(n).join(" + ")} on [1, 2]; values and slopes agree at 1. ` +

@@ -13,6 +13,8 @@ const base = functionSpline(O, O_VALUES);
 const [low, high] = [O.knots[0]!, O.knots[O.knots.length - 1]!];
 /** The lecture's chain: O, then A = O + 2, then B = A + 1. */
 const LECTURE = [...addedKnots(O.knots, A.knots)!, ...addedKnots(A.knots, B.knots)!];
+/** Figures on this page with a hollow band (each mask needs its own id). */
+let ghosts = 0;
 /** The most knots a reader's chain may insert into O (the link's `ins` holds at most this many). */
 const MAX_INSERTIONS = 12;
 
@@ -34,11 +36,13 @@ function chainProblem(ts: readonly number[]): string | null {
   return null;
 }
 
-/** The lecture's name of the spline after the first i insertions of ts, when they are the lecture's. */
-function nameOf(ts: readonly number[], i: number): string {
-  if (i === 0) return "O";
-  const lectures = i <= LECTURE.length && ts.slice(0, i).every((t, j) => t === LECTURE[j]);
-  return lectures ? (i === 1 ? "A" : "B") : "";
+/**
+ * The lecture's name of a knot vector of the chain: O, A or B when it is that knot vector, however
+ * it was reached (1 then 2 gives B as 2 then 1 does: the same space, the same control values).
+ */
+function nameOf(knots: readonly number[]): string {
+  const same = (k: readonly number[]) => k.length === knots.length && k.every((x, i) => x === knots[i]);
+  return [O, A, B].find((named) => same(named.knots))?.name ?? "";
 }
 
 export const largerExample = defineSlide({
@@ -76,13 +80,16 @@ export const largerExample = defineSlide({
   },
   layout: { columns: "even", dense: true },
   build({ text, figure, set }) {
-    para(
+    const intro = para(
       text,
       "Start from $V(O)$, $O = [0,0,0,2,4,4,4]$, and a function in it. Insert knots one at a time; click the " +
         "knot axis to insert one where you like.",
     );
-    const table = block(text, "table", { className: "insert-table" });
+    // The reader's own chain takes the place of the introduction, which asked for it.
     const yours = para(text, "", { className: "caption" });
+    // A long chain of the reader's scrolls inside its box, the latest row in view.
+    const box = block(text, "div", { className: "insert-table-box" });
+    const table = block(box, "table", { className: "insert-table" });
     paras(text, [
       [
         "Each insertion adds exactly one control point, and the function stays the same: the same function, now " +
@@ -98,12 +105,28 @@ export const largerExample = defineSlide({
 
     const fig = functionFigure(figure, {
       width: 620,
-      height: 320,
+      height: 390,
       yDomain: [-0.5, 3.5],
+      // The knots are named on the knot axis under the graph; α names over it would crowd a long chain.
+      breakLabels: false,
       readonly: true,
       under: ["ghost"],
     });
-    const ghost = fig.frame.layer("ghost").append("path").attr("class", "ghost-graph");
+    // The first graph as a hollow band, two grey rails with the page between them: the graph after each
+    // insertion runs inside it, its colours and dashes on the page as everywhere else.
+    const ghostLayer = fig.frame.layer("ghost");
+    const hollow = `ghost-hollow-${++ghosts}`;
+    const mask = ghostLayer
+      .append("mask")
+      .attr("id", hollow)
+      .attr("maskUnits", "userSpaceOnUse")
+      .attr("x", 0)
+      .attr("y", 0)
+      .attr("width", fig.frame.width)
+      .attr("height", fig.frame.height);
+    mask.append("rect").attr("width", fig.frame.width).attr("height", fig.frame.height).attr("fill", "white");
+    const inside = mask.append("path").attr("class", "ghost-inside");
+    const ghost = ghostLayer.append("path").attr("class", "ghost-graph").attr("mask", `url(#${hollow})`);
     const axisFrame = frame(figure, {
       width: 620,
       height: 70,
@@ -129,11 +152,13 @@ export const largerExample = defineSlide({
       x: axisFrame.x,
       baseline: 44,
       onPick: (t) => {
+        // Each refusal beside what caused it: a click's under the axis, a typed knot's under its field.
+        field.clear();
         message.textContent = insert(Math.round(t * 20) / 20) ?? "";
       },
     });
     const tools = toolbar(figure, []);
-    insertField(tools, (t) => {
+    const field = insertField(tools, (t) => {
       message.textContent = "";
       return insert(t);
     });
@@ -141,7 +166,12 @@ export const largerExample = defineSlide({
     const samples = Array.from({ length: 161 }, (_, i) => low + ((high - low) * i) / 160);
     const before = evaluateMany(base, samples);
 
-    return ({ ins }, step) => {
+    return ({ ins }, step, how) => {
+      // A link or Reset set the chain: a refusal from before it is old news.
+      if (how.cause === "load") {
+        message.textContent = "";
+        field.clear();
+      }
       const lectures = step.from("Insert 1: A becomes B") ? 2 : step.from("Insert 2: O becomes A") ? 1 : 0;
       // The reader's chain, once there is one, stands alone: the steps no longer add the lecture's rows to it.
       shown = ins.length > 0 ? ins : LECTURE.slice(0, lectures);
@@ -149,10 +179,11 @@ export const largerExample = defineSlide({
       const current = splines[splines.length - 1]!;
       fig.draw(current);
       // The first function, as drawn before any insertion (the figure's scales are set by its draw).
-      ghost.attr(
-        "d",
-        samples.map((t, i) => `${i === 0 ? "M" : "L"}${r2(fig.frame.x(t))},${r2(fig.frame.y(before[i]!))}`).join(""),
-      );
+      const first = samples
+        .map((t, i) => `${i === 0 ? "M" : "L"}${r2(fig.frame.x(t))},${r2(fig.frame.y(before[i]!))}`)
+        .join("");
+      ghost.attr("d", first);
+      inside.attr("d", first);
       axis.draw(current.knots, current.degree);
       const after = evaluateMany(current, samples);
       let gap = 0;
@@ -161,13 +192,13 @@ export const largerExample = defineSlide({
         const added = i === 0 ? "" : `+ ${formatFraction(shown[i - 1]!)}`;
         const latest = i > 0 && i === splines.length - 1 ? "new" : "";
         return (
-          `<tr class="${latest}"><td>${nameOf(shown, i)}</td><td>${added}</td>` +
+          `<tr class="${latest}"><td>${nameOf(s.knots)}</td><td>${added}</td>` +
           `<td class="knots">[${s.knots.map(formatFraction).join(",")}]</td><td>${s.knots.length}</td>` +
           `<td>${dimension(s.knots, s.degree)}</td></tr>`
         );
       });
       table.innerHTML =
-        `<thead><tr><th scope="col"></th><th scope="col">inserted</th><th scope="col">knot vector</th>` +
+        `<thead><tr><th scope="col"></th><th scope="col">added</th><th scope="col">knot vector</th>` +
         `<th scope="col">length</th><th scope="col">dim V</th></tr></thead><tbody>${rows.join("")}</tbody>`;
       yours.textContent =
         ins.length === 0
@@ -175,6 +206,8 @@ export const largerExample = defineSlide({
           : `These are your insertions into O, ${ins.length} of at most ${MAX_INSERTIONS}; the steps leave ` +
             `them as they are. Reset brings back the lecture's: ${LECTURE.map(formatFraction).join(", then ")}.`;
       yours.hidden = ins.length === 0;
+      intro.hidden = !yours.hidden;
+      box.scrollTop = box.scrollHeight;
       const n = splines.length - 1;
       fig.frame.describe(
         `A cubic spline function after ${n} insertion${n === 1 ? "" : "s"}: knot vector ` +

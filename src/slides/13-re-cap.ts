@@ -1,7 +1,10 @@
 import { defineSlide } from "../deck/slide.js";
 import { basisFigure } from "../figures/basisFigure.js";
+import { basisNames, peaksOf } from "../figures/basisNames.js";
+import { sub } from "../figures/knotAxis.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import type { XY } from "../figures/xy.js";
+import { greville } from "../kernel/index.js";
 import { RECAP_POINTS, bezierKnots, bezierSpline, planePoints } from "../lecture/index.js";
 import { block, paras } from "./layout.js";
 
@@ -41,20 +44,25 @@ export const reCap = defineSlide({
     const basis = basisFigure(block(text, "div"), {
       width: 520,
       height: 230,
-      y: [-0.05, 1.05],
-      margin: { top: 12, right: 16, bottom: 24, left: 36 },
+      y: [0, 1.25],
+      margin: { top: 8, right: 20, bottom: 30, left: 36 },
       label: "The Bernstein basis of degree 3",
       yTicks: [0, 1],
-      yLabel: "Bᵢ³",
+      // The ticks at the Bézier points i/3, where each function peaks.
+      xTicks: (k, degree) => greville(k, degree),
+      yLabel: "",
+      over: ["names"],
       onFocus(i) {
         focused = i;
         paint(state().p);
       },
     });
     const fig = planeFigure(figure, {
-      height: 440,
+      height: 540,
       samplesPerSpan: 80,
+      margin: { top: 30, right: 30, bottom: 30, left: 30 },
       name: (i) => `p${i}`,
+      points: { textOf: (i) => `p${sub(i)}` },
       onMove(i, to) {
         const p = state().p.map((q, j): XY => (j === i ? to : q));
         message.textContent = set({ p }) ?? "";
@@ -67,7 +75,8 @@ export const reCap = defineSlide({
     };
 
     return ({ p }) => {
-      basis.draw(knots, 3);
+      const { ts, values } = basis.draw(knots, 3);
+      basisNames(basis.frame.layer("names"), basis.frame, peaksOf(ts, values), (i) => `B${sub(i)}³`);
       paint(p);
       const at = p.map((q) => `(${q[0].toFixed(1)}, ${q[1].toFixed(1)})`).join(", ");
       fig.frame.describe(`A cubic Bézier curve with control points ${at}, which can be dragged.`);

@@ -4,10 +4,56 @@ import { fixed, formatFraction } from "../figures/fraction.js";
 import { casteljauLevels } from "../figures/casteljauLevels.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { parameterSlider } from "../figures/parameterSlider.js";
+import { r2 } from "../figures/frame.js";
 import { xy, xys, type XY } from "../figures/xy.js";
+import { groups } from "../figures/groups.js";
+import { sub } from "../figures/knotAxis.js";
+import type { ScaleLinear } from "d3-scale";
+import type { Point } from "../kernel/index.js";
 import { deCasteljau } from "../kernel/index.js";
 import { RECAP_POINTS, bezierSpline, planePoints } from "../lecture/index.js";
 import { block, para } from "./layout.js";
+
+/**
+ * Where the name of f(t) goes, in pixels (its centre): of sixteen places around the point, the one
+ * farthest from the curve, the polygon and every level's lines, so that it sits on none of them.
+ */
+function valueLabel(
+  p: readonly XY[],
+  t: number,
+  x: ScaleLinear<number, number>,
+  y: ScaleLinear<number, number>,
+  text: string,
+): XY {
+  const px = (q: Point): XY => [x(q[0] ?? 0), y(q[1] ?? 0)];
+  const dc = deCasteljau(p, t);
+  const v = px(dc.value);
+  const lines: XY[] = Array.from({ length: 101 }, (_, k) => px(deCasteljau(p, k / 100).value));
+  for (const level of dc.levels.map((l) => l.map(px)))
+    for (let j = 0; j + 1 < level.length; j++)
+      for (let s = 0; s <= 20; s++) {
+        const [a, b] = [level[j]!, level[j + 1]!];
+        lines.push([a[0] + ((b[0] - a[0]) * s) / 20, a[1] + ((b[1] - a[1]) * s) / 20]);
+      }
+  // The label's box, about its size in the largest labels (a phone's, 22 units to the em).
+  const [w, h] = [text.length * 0.6 * 22, 26];
+  const clearance = (c: XY) =>
+    Math.min(
+      ...lines.map((q) =>
+        Math.hypot(Math.max(0, Math.abs(q[0] - c[0]) - w / 2), Math.max(0, Math.abs(q[1] - c[1]) - h / 2)),
+      ),
+    );
+  let best: XY = [v[0], v[1] - 30];
+  let score = -1;
+  for (let k = 0; k < 16; k++) {
+    const [cx, cy] = [Math.cos((k * Math.PI) / 8), Math.sin((k * Math.PI) / 8)];
+    const d = 14 + Math.abs(cx) * (w / 2) + Math.abs(cy) * (h / 2);
+    const c: XY = [v[0] + cx * d, v[1] + cy * d];
+    const sc = clearance(c);
+    if (sc > score + 0.5) [best, score] = [c, sc];
+  }
+  return [r2(best[0]), r2(best[1])];
+}
 
 /** The steps, one per level of interpolation. */
 const LEVELS = ["The first level", "The second level", "The third level: f(t)"] as const;
@@ -52,10 +98,13 @@ export const deCasteljauSlide = defineSlide({
     );
     const slider = parameterSlider(text, { value: 0.4, onInput: (t) => setAndReplay({ t }) });
     const fig = planeFigure(figure, {
-      height: 440,
+      height: 540,
       layers: ["levels"],
+      over: ["value"],
       samplesPerSpan: 80,
+      margin: { top: 30, right: 30, bottom: 30, left: 30 },
       name: (i) => `p${i}`,
+      points: { textOf: (i) => `p${sub(i)}` },
       onMove(i, to) {
         const p = state().p.map((q, j): XY => (j === i ? to : q));
         message.textContent = set({ p }) ?? "";
@@ -75,6 +124,17 @@ export const deCasteljauSlide = defineSlide({
       const last = levels.length - 1;
       // The level of one point is the last: that point, f(t), is drawn larger.
       levelsOf.draw(levels);
+      // The last point is f(t): its name beside it, off the curve (across the last level's segment,
+      // on the side away from the polygon, which the curve bends towards).
+      const name = `f(${formatFraction(t)})`;
+      const named = step.from("The third level: f(t)") ? [valueLabel(p, t, f.x, f.y, name)] : [];
+      groups(f.layer("value"), "value-name", named, (g) => g.append("text").attr("class", "point-label"))
+        .select("text")
+        .attr("x", (d) => d[0])
+        .attr("y", (d) => d[1])
+        .attr("text-anchor", "middle")
+        .attr("dominant-baseline", "central")
+        .text(name);
       const made = levels.reduce((s, l) => s + l.length, 0);
       const value = xy(dc.value);
       status.textContent = step.before("The first level")

@@ -11,6 +11,26 @@ import { breakpoints, greville, knotRuns } from "../kernel/index.js";
 import { O, S, VALID_EXAMPLES, knotState } from "../lecture/index.js";
 import { block, para } from "./layout.js";
 
+/** The label of ξᵢ₊₁ (the lecture counts from 1). */
+const xiText = (i: number, x: number) => `ξ${sub(i + 1)}=${formatFraction(x)}`;
+
+/**
+ * A row for each label (0, 1, 2) so that labels centred at x (pixels) do not overlap in a row:
+ * each takes the first row whose last label ends before it begins. The widths are estimated for
+ * the largest labels the figure shows (a phone's, 22 units to the em), so every size fits.
+ */
+function labelRows(labels: readonly { x: number; text: string }[]): number[] {
+  const em = 22;
+  const ends: number[] = [];
+  return labels.map(({ x, text }) => {
+    const half = (text.length * 0.62 * em) / 2 + 4;
+    let row = ends.findIndex((end) => end <= x - half);
+    if (row < 0) row = Math.min(ends.length, 2);
+    ends[row] = x + half;
+    return row;
+  });
+}
+
 export const generalCase = defineSlide({
   title: "The General Case",
   pages: "15",
@@ -46,14 +66,15 @@ export const generalCase = defineSlide({
     });
     const result = para(text, "", "The window slides");
     const claims = block(text, "ul", { from: "What the averages say" });
-    para(
-      text,
-      "Corrected: the lecture names this knot vector A and writes Gr(A); it is O, the knot vector of the examples.",
-      { from: "What the averages say", className: "correction" },
-    );
 
     const field = knotField(figure, { examples: VALID_EXAMPLES, input: (knots) => set({ knots }) });
     const f = knotFrame(figure, { height: 330, layers: ["boxes", "windows", "line"] });
+    // Under the figure, where there is room: the text column holds the lecture's words.
+    para(
+      figure,
+      "Corrected: the lecture names this knot vector A and writes Gr(A); it is O, the knot vector of the examples.",
+      { from: "What the averages say", className: "correction" },
+    );
     const bezier = greville(S.knots, S.degree);
 
     return (state, step, how) => {
@@ -64,7 +85,7 @@ export const generalCase = defineSlide({
       const a = knots[0]!;
       const b = knots[m - 1]!;
       f.x.domain([a, b]);
-      const boxW = Math.min(52, 560 / m);
+      const boxW = Math.min(64, 560 / m);
       const left = 310 - (boxW * m) / 2;
       const boxes = knots.map((k, i) => ({ k, i, x: left + i * boxW }));
       const g = groups(f.layer("boxes"), "knot-box", boxes, (box) => {
@@ -75,14 +96,15 @@ export const generalCase = defineSlide({
         .attr("x", (d) => r2(d.x + 2))
         .attr("y", 10)
         .attr("width", r2(boxW - 4))
-        .attr("height", 34)
+        .attr("height", 40)
         .attr("rx", 5);
       g.select("text")
         .attr("x", (d) => r2(d.x + boxW / 2))
-        .attr("y", 33)
+        .attr("y", 30)
+        .attr("dominant-baseline", "central")
         .text((d) => formatFraction(d.k));
-      // The number line.
-      const yLine = 270;
+      // The number line, its knot values under it, and a row (or more) of ξ labels under those.
+      const yLine = 206;
       const line = f.layer("line");
       line
         .selectAll("line.axis")
@@ -100,11 +122,19 @@ export const generalCase = defineSlide({
         .attr("class", "tick knot-value")
         .attr("text-anchor", "middle")
         .attr("x", (v) => r2(f.x(v)))
-        .attr("y", yLine + 40)
+        .attr("y", yLine)
+        .attr("dy", "1.4em")
         .text((v) => formatFraction(v));
       // One window per Greville abscissa: a bracket over D knots, and a drop to xi on the line.
       const count = step.from("The window slides") ? xi.length : step.from("The first window") ? 1 : 0;
-      const windows = xi.slice(0, count).map((x, i) => ({ x, i, x0: left + i * boxW, x1: left + (i + degree) * boxW }));
+      const rows = labelRows(xi.map((x, i) => ({ x: f.x(x), text: xiText(i, x) })));
+      const windows = xi.slice(0, count).map((x, i) => ({
+        x,
+        i,
+        row: rows[i]!,
+        x0: left + i * boxW,
+        x1: left + (i + degree) * boxW,
+      }));
       const w = groups(
         f.layer("windows"),
         "window",
@@ -118,11 +148,11 @@ export const generalCase = defineSlide({
         (d) => String(d.i),
       );
       w.select("path")
-        .attr("d", (d) => `M${r2(d.x0 + 3)},52 l0,8 L${r2(d.x1 - 3)},60 l0,-8`)
+        .attr("d", (d) => `M${r2(d.x0 + 3)},58 l0,8 L${r2(d.x1 - 3)},66 l0,-8`)
         .attr("transform", (d) => `translate(0, ${(d.i % 3) * 6})`);
       w.select("line")
         .attr("x1", (d) => r2((d.x0 + d.x1) / 2))
-        .attr("y1", (d) => 62 + (d.i % 3) * 6)
+        .attr("y1", (d) => 68 + (d.i % 3) * 6)
         .attr("x2", (d) => r2(f.x(d.x)))
         .attr("y2", yLine);
       w.select("circle")
@@ -130,8 +160,9 @@ export const generalCase = defineSlide({
         .attr("cy", yLine);
       w.select("text")
         .attr("x", (d) => r2(f.x(d.x)))
-        .attr("y", (d) => yLine - 14 - (d.i % 2) * 16)
-        .text((d) => `ξ${sub(d.i + 1)}=${formatFraction(d.x)}`);
+        .attr("y", yLine)
+        .attr("dy", (d) => `${2.8 + 1.25 * d.row}em`)
+        .text((d) => xiText(d.i, d.x));
       // Sliding: the windows after the first appear one after another (at once when jumping).
       if (how.ms > 0) w.filter((d) => d.i > 0).attr("opacity", 0);
       tween(w, how.ms, { opacity: () => 1 }, (_d, i) => i * 350);

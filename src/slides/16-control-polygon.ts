@@ -1,12 +1,16 @@
 import { optional, points } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import type { Box } from "../figures/constrain.js";
-import { formatFraction } from "../figures/fraction.js";
+import { formatFraction, fractionTex } from "../figures/fraction.js";
+import { r2 } from "../figures/frame.js";
+import { groups } from "../figures/groups.js";
+import { sub } from "../figures/knotAxis.js";
+import { prose } from "../figures/math.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { xiMarks } from "../figures/xiMarks.js";
 import { overGreville, type XY } from "../figures/xy.js";
-import { greville } from "../kernel/index.js";
+import { distinctKnots, greville, knotRuns } from "../kernel/index.js";
 import { O, O_VALUES, controlValues, functionSpline } from "../lecture/index.js";
 import { block, para, toolbar } from "./layout.js";
 
@@ -22,18 +26,18 @@ export const controlPolygonSlide = defineSlide({
     One control point per Greville abscissa. The figure is a function on O: $Gr(O)$ on the real line, a value
     over each $\\xi_i$, and the curve.
 
-    Steps: "Gr(β) on the real line" marks the 5 abscissae 0, 2/3, 2, 10/3, 4. "A control point over each ξᵢ"
+    Steps: at first the knots of O on the line, a dot for each (0 and 4 three times, 2 once). "Gr(β) on the
+    real line" marks the 5 abscissae 0, 2/3, 2, 10/3, 4: two of them are no knots. "A control point over each ξᵢ"
     puts the points $(\\xi_i, p_i)$ above them; drag them up and down. "The polygon, and its curve" draws the
     spline, and the button "Plane curve / function" switches to the same knot vector with points free in the
     plane.
 
     Ask the room: for a function, can I drag a control point sideways? Answer: no. Its position along the axis
-    is $\\xi_i$, fixed by the knot vector; only its value moves. In the plane version both coordinates are data,
-    and the curve is traced by a parameter $t$ that is no longer the horizontal axis.
+    is $\\xi_i$, fixed by the knot vector; only its value moves. In the plane both coordinates are data.
 
-    Misconception: the control points sit over the Greville abscissae, not over the knots (2/3 and 10/3 are no knots
-    of O), and the curve does not pass through them, except at the two ends. The polygon is a rough sketch of the
-    function; the next pages refine it by inserting knots until it touches the curve.
+    Misconception: the control points sit over the Greville abscissae, not over the knots (2/3 and 10/3 are no
+    knots of O), and the curve passes through them only at the two ends. The next pages refine the polygon by
+    inserting knots.
   `,
   steps: ["Gr(β) on the real line", "A control point over each ξᵢ", "The polygon, and its curve"],
   state: {
@@ -58,23 +62,33 @@ export const controlPolygonSlide = defineSlide({
       "The polygon, and its curve",
     );
     const xi = greville(O.knots, O.degree);
+    const runs = knotRuns(O.knots);
     const holder = block(figure, "div");
     const fig = functionFigure(holder, {
       width: 620,
       height: 380,
       yDomain: [...Y],
+      // The ticks at the knots; the ξᵢ get a row of their own under them.
+      xTicks: (sp) => distinctKnots(sp.knots, sp.degree),
+      breakLabels: false,
+      // No 0 beside the axis: the control point over ξ₁ = 0 has its name there.
+      yTicks: [1, 2, 3],
+      margin: { top: 14, right: 30, bottom: 40, left: 40 },
       onChange(v) {
         message.textContent = set({ v }) ?? "";
       },
+      under: ["knots"],
       layers: ["marks"],
+      points: { textOf: (i) => `p${sub(i + 1)}` },
     });
     const planeHolder = block(figure, "div");
     const planeFig = planeFigure(planeHolder, {
       width: 620,
       height: 380,
       box: PLANE,
-      margin: { top: 14, right: 16, bottom: 26, left: 40 },
+      margin: { top: 30, right: 30, bottom: 30, left: 40 },
       name: (i) => `control point ${i + 1}`,
+      points: { textOf: (i) => `p${sub(i + 1)}` },
       onMove(i, to) {
         const plane = (state().plane ?? []).map((p, j): XY => (j === i ? to : p));
         message.textContent = set({ plane }) ?? "";
@@ -91,6 +105,8 @@ export const controlPolygonSlide = defineSlide({
     ]);
     tools.dataset.from = "The polygon, and its curve";
     const message = block(figure, "p", { className: "knot-message", role: "status" });
+    const caption = para(figure, "", { className: "caption" });
+    figure.insertBefore(caption, tools);
 
     return ({ v, plane }, step) => {
       const marks = step.from("Gr(β) on the real line");
@@ -98,9 +114,39 @@ export const controlPolygonSlide = defineSlide({
       const curve = step.from("The polygon, and its curve");
       holder.hidden = plane !== null;
       planeHolder.hidden = plane === null;
-      fig.draw(functionOf(v), { visible: { polygon, graph: curve } });
+      fig.draw(functionOf(v), { visible: { polygon, graph: curve, breaks: false } });
       const f = fig.frame;
-      xiMarks(f.layer("marks"), f.x, f.y(0) + 2, marks ? xi : []);
+      // The labels' row under the plot, clear of the y axis, which goes on below 0.
+      xiMarks(f.layer("marks"), f.x, f.y(0), marks ? xi : [], { row: f.y(Y[0]) - f.y(0) });
+      // The knots of O on the axis, a dot for each: 0 and 4 three times, 2 once.
+      const stacks = groups(
+        f.layer("knots"),
+        "knot",
+        runs,
+        () => undefined,
+        (r) => String(r.value),
+      ).attr("transform", (r) => `translate(${r2(f.x(r.value))},${r2(f.y(0))})`);
+      stacks
+        .selectAll<SVGCircleElement, number>("circle")
+        .data((r) => Array.from({ length: r.multiplicity }, (_, j) => j))
+        .join("circle")
+        .attr("class", "knot-dot")
+        .attr("r", 3.5)
+        .attr("cy", (j) => -10 - j * 8);
+      const knotsText = `[${O.knots.join(",")}]`;
+      const notKnots = xi.filter((x) => !runs.some((r) => Math.abs(r.value - x) < 1e-9)).map(formatFraction);
+      const words =
+        plane !== null
+          ? "The same knot vector with the points free in the plane: the curve is traced by a parameter $t$."
+          : curve
+            ? "The spline with these control points: it follows the polygon, and meets it only at its ends."
+            : polygon
+              ? "A control point $(\\xi_i, p_i)$ over each $\\xi_i$, and the control polygon through them."
+              : marks
+                ? `$Gr(O) = \\{${xi.map(fractionTex).join(", ")}\\}$, averages of ${O.degree} consecutive knots: ` +
+                  `${notKnots.join(" and ")} are no knots.`
+                : `The knots of $\\beta = O = ${knotsText}$ on the real line, a dot for each.`;
+      caption.replaceChildren(prose(words, "span"));
       f.describe(
         `Gr(O) = {${xi.map(formatFraction).join(", ")}} on the real line` +
           (polygon ? `, with the control values ${v.map((p) => p.toFixed(2)).join(", ")} over them` : "") +

@@ -1,15 +1,15 @@
 import { defineSlide } from "../deck/slide.js";
-import { fixed, formatFraction, fractionTex } from "../figures/fraction.js";
-import { frame, r2 } from "../figures/frame.js";
+import { formatFraction, fractionTex } from "../figures/fraction.js";
 import { functionFigure } from "../figures/functionFigure.js";
 import { insertField } from "../figures/insertField.js";
+import { insertionAxis } from "../figures/insertionAxis.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
-import { knotAxis, sub } from "../figures/knotAxis.js";
+import { sub } from "../figures/knotAxis.js";
 import { tex } from "../figures/math.js";
 import { overGreville } from "../figures/xy.js";
 import { checkInsertion, evaluateMany, insertKnot } from "../kernel/index.js";
-import { O, O_VALUES, etaTex, functionSpline, parameterState, qTex } from "../lecture/index.js";
-import { block, bullets, para, toolbar } from "./layout.js";
+import { O, O_VALUES, agreement, etaTex, functionSpline, parameterState, qTex } from "../lecture/index.js";
+import { block, bullets, para } from "./layout.js";
 
 const base = functionSpline(O, O_VALUES);
 const [low, high] = [O.knots[0]!, O.knots[O.knots.length - 1]!];
@@ -60,92 +60,91 @@ export const knotInsertion = defineSlide({
         "The same weights on the points",
       ],
     ]);
-    const unchanged = para(text, "", { from: "The curve is unchanged", className: "caption" });
 
     const fig = functionFigure(figure, {
       width: 640,
-      height: 280,
+      height: 236,
       yDomain: [-0.5, 3.5],
+      // The abscissae are the point here: no values up the side, no breakpoint names to crowd them.
+      yTicks: [],
+      breakLabels: false,
       readonly: true,
-      layers: ["insertion", "marks"],
+      layers: ["insertion"],
     });
     const f = fig.frame;
-    const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
-    const axisFrame = frame(figure, {
-      width: 640,
-      height: 110,
-      x: [low, high],
-      y: [0, 1],
-      label: "The knot axis: click it to insert a knot elsewhere",
-      layers: ["axis", "gr"],
-      margin: { top: 8, right: 16, bottom: 8, left: 40 },
+    const insertion = insertionLayer(f.layer("insertion"), {
+      x: f.x,
+      y: f.y,
+      place: "outside",
+      // The new points by name; their weights are in the formulas beside the figure.
+      labelOf: (w) => (w.left === w.right ? "" : `q${sub(w.index + 1)}`),
     });
-    const message = block(figure, "p", { className: "knot-message", role: "status" });
     const pick = (t: number) => {
       const problem = set({ t });
       message.textContent = problem ?? "";
       return problem;
     };
-    const axis = knotAxis(axisFrame.layer("axis"), {
-      x: axisFrame.x,
-      baseline: 40,
+    const axis = insertionAxis(figure, {
+      width: 640,
+      x: [low, high],
+      label: "The knot axis: click it to insert a knot elsewhere",
       onPick: (v) => pick(Math.round(v * 20) / 20),
     });
-    const tools = toolbar(figure, [["Insert 2 again (the lecture's)", () => pick(2)]]);
+    const tools = block(figure, "div", { className: "figure-tools" });
     insertField(tools, (t) => {
       message.textContent = "";
       return set({ t });
     });
-    const etas = block(figure, "div", { className: "formulas two-columns", from: "Each η between two adjacent ξ" });
+    const message = block(figure, "p", { className: "state-message knot-message", role: "status" });
+    const formulas = block(figure, "div", { className: "formulas insertion-formulas" });
+    const inserted = para(formulas, "");
+    const etas = block(formulas, "div", { className: "insertion-grid", from: "Each η between two adjacent ξ" });
+    const unchanged = para(figure, "", { from: "The curve is unchanged", className: "caption" });
     const samples = Array.from({ length: 161 }, (_, i) => low + ((high - low) * i) / 160);
     const before = evaluateMany(base, samples);
 
     return ({ t }, step, how) => {
       const ins = insertKnot(base, t);
-      const done = step.from("The same weights on the points");
+      const done = step.from("The curve is unchanged");
       const weighing = step.is("The same weights on the points");
-      fig.draw(done ? ins.spline : base, { visible: { polygon: !weighing } });
+      // P with its points named until Q replaces it; Q's points named q₁, q₂, ...
+      fig.draw(done ? ins.spline : base, {
+        points: { textOf: (i) => `${done ? "q" : "p"}${sub(i + 1)}` },
+      });
       insertion.draw(
         weighing ? { before: overGreville(base), after: overGreville(ins.spline), weights: ins.weights } : null,
         how.ms,
+        { oldPolygon: false },
       );
-      axis.draw(step.from("Compute Gr(A)") ? ins.spline.knots : O.knots, O.degree);
-      // Gr(O) above the axis line, Gr(A) below it.
-      const gr = axisFrame.layer("gr");
-      const xiMarks = ins.grevilleBefore.map((x, i) => ({ x, label: `ξ${sub(i + 1)}` }));
-      const etaMarks = step.from("Compute Gr(A)")
-        ? ins.weights.map((w) => ({ x: w.eta, label: `η${sub(w.index + 1)}` }))
-        : [];
-      for (const [cls, marks, y] of [
-        ["xi", xiMarks, 78],
-        ["eta", etaMarks, 100],
-      ] as const) {
-        gr.selectAll<SVGTextElement, (typeof marks)[number]>(`text.${cls}`)
-          .data(marks)
-          .join("text")
-          .attr("class", cls)
-          .attr("text-anchor", "middle")
-          .attr("x", (d) => r2(axisFrame.x(d.x)))
-          .attr("y", y)
-          .text((d) => `${d.label}=${formatFraction(d.x)}`);
-      }
-      const grs =
-        `Inserting ${formatFraction(t)}: ` +
-        `${tex(`Gr(O) = \\{${ins.grevilleBefore.map(fractionTex).join(", ")}\\}`)}, ` +
-        `${tex(`Gr(A) = \\{${ins.grevilleAfter.map(fractionTex).join(", ")}\\}`)}.`;
-      const qs = done ? qTex(ins).map((q) => `<p>${tex(q)}</p>`) : [];
-      etas.innerHTML = [`<p>${grs}</p>`, ...etaTex(ins).map((e) => `<p>${tex(e)}</p>`), ...qs].join("");
+      const computed = step.from("Compute Gr(A)");
+      axis.draw({
+        knots: computed ? ins.spline.knots : O.knots,
+        degree: O.degree,
+        before: ins.grevilleBefore,
+        after: computed ? ins.grevilleAfter : null,
+      });
+      inserted.innerHTML =
+        `Inserting ${formatFraction(t)} into ${tex("O")} gives ` +
+        tex(`A = [${ins.spline.knots.map(fractionTex).join(",")}]`) +
+        ".";
+      const etaLines = etaTex(ins).map((e) => `<p>${tex(e)}</p>`);
+      const qLines = step.from("The same weights on the points") ? qTex(ins).map((q) => `<p>${tex(q)}</p>`) : [];
+      // The combinations of the abscissae, and beside them (or under them, where there is no room) the points'.
+      etas.innerHTML = `<div>${etaLines.join("")}</div>` + (qLines.length > 0 ? `<div>${qLines.join("")}</div>` : "");
+      // A knot that makes long fractions may leave no room for both on the stage: the points' weights stay.
+      const [etaList] = etas.children;
+      if (qLines.length > 0 && figure.scrollHeight > figure.clientHeight + 1) (etaList as HTMLElement).hidden = true;
       const after = evaluateMany(ins.spline, samples);
       let gap = 0;
       for (let i = 0; i < samples.length; i++) gap = Math.max(gap, Math.abs(after[i]! - before[i]!));
-      const same = gap === 0 ? "exactly the same" : `the same to ${Math.floor(-Math.log10(gap))} digits`;
+      const same = agreement(gap);
       unchanged.textContent =
         `The curve of Q is the curve of P: at ${samples.length} points they are ${same}, and Q has ` +
         `${ins.spline.points.length} control points where P had ${base.points.length}.`;
       f.describe(
         `Inserting ${formatFraction(t)} into O: Gr(A) = {${ins.grevilleAfter.map(formatFraction).join(", ")}}; ` +
           (done
-            ? `the new polygon has ${ins.spline.points.length} points; the curve is unchanged (${fixed(gap, 12)}).`
+            ? `the new polygon has ${ins.spline.points.length} points; the curve is unchanged (${same}).`
             : "the polygon P over Gr(O)."),
       );
     };

@@ -1,6 +1,8 @@
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
+import { insertionAxis } from "../figures/insertionAxis.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
+import { sub } from "../figures/knotAxis.js";
 import { tex } from "../figures/math.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { xys, type XY } from "../figures/xy.js";
@@ -71,13 +73,34 @@ export const pictorially = defineSlide({
 
     const fig = planeFigure(figure, {
       width: 640,
+      height: 456,
+      // Room above the points for the labels of the new points.
+      margin: { top: 34, right: 16, bottom: 14, left: 16 },
       layers: ["insertion"],
+      points: { textOf: (i) => `p${sub(i + 1)}` },
       onMove(i, to) {
         message.textContent = set({ p: state().p.map((q, j) => (j === i ? to : q)) }) ?? "";
       },
     });
-    const insertion = insertionLayer(fig.frame.layer("insertion"), { x: fig.frame.x, y: fig.frame.y });
+    const insertion = insertionLayer(fig.frame.layer("insertion"), {
+      x: fig.frame.x,
+      y: fig.frame.y,
+      place: "outside",
+      labelOf: (w) =>
+        w.left === w.right
+          ? ""
+          : `q${sub(w.index + 1)} = ${formatFraction(1 - w.weight)}·p${sub(w.left + 1)} + ` +
+            `${formatFraction(w.weight)}·p${sub(w.right + 1)}`,
+    });
     const message = block(figure, "p", { className: "state-message", role: "status" });
+    // The knots of O, and 2 inserted from the first step on: the old abscissae ξ and the new ones η.
+    const axis = insertionAxis(figure, {
+      width: 640,
+      x: [O.knots[0]!, O.knots[O.knots.length - 1]!],
+      left: 28,
+      right: 28,
+      label: `The knots of O and their Greville abscissae; inserting ${T} gives the new abscissae η.`,
+    });
     const combinations = lecture.weights
       .filter(mixed)
       .map(
@@ -92,13 +115,20 @@ export const pictorially = defineSlide({
     return ({ p }, step, how) => {
       const ins = insertKnot(spline(p), T);
       fig.draw(spline(p));
+      const abscissae = step.from("The new abscissae");
+      axis.draw({
+        knots: abscissae ? ins.spline.knots : O.knots,
+        degree: O.degree,
+        before: ins.grevilleBefore,
+        after: abscissae ? ins.grevilleAfter : null,
+      });
       // Each new point as its step reveals it: q₃, then q₄, then those that are old points.
       const mixedSteps = new Map(ins.weights.filter(mixed).map((w, k) => [w, MIXED_STEPS[k]!]));
       const shown = ins.weights.filter((w) => step.from(mixedSteps.get(w) ?? "The new polygon, the same curve"));
       const after = xys(ins.spline.points);
       insertion.draw(
         step.from("q₃ on the edge p₂p₃")
-          ? { before: p, after: shown.map((w) => after[w.index]!), weights: shown }
+          ? { before: p, after: shown.map((w) => after[w.index]!), weights: shown, outline: after }
           : null,
         how.ms,
         { newPolygon: step.from("The new polygon, the same curve") },

@@ -3,7 +3,9 @@ import { snapValue } from "../figures/constrain.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { functionFigure } from "../figures/functionFigure.js";
+import { groups } from "../figures/groups.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
+import { keepPlaced, placeLabel } from "../figures/labelSpot.js";
 import { sub } from "../figures/knotAxis.js";
 import { parameterMarker } from "../figures/parameterMarker.js";
 import { overGreville } from "../figures/xy.js";
@@ -11,7 +13,7 @@ import { evaluate, evaluateByInsertion, greville, multiplicity } from "../kernel
 import { B, B_VALUES, functionSpline, parameterState } from "../lecture/index.js";
 import { block, bullets, para } from "./layout.js";
 
-/** The algorithm's knot vector A: the lecture's B, a cubic with defect 1 at 1 and 2 at 2. */
+/** The knot vector A the algorithm starts from: the lecture's B, a cubic with defect 1 at 1 and 2 at 2. */
 const spline = functionSpline(B, B_VALUES);
 /** One step per insertion of t: at most D of them. */
 const INSERTIONS = ["Insert t: the first time", "Insert t: the second time", "Insert t: the third time"] as const;
@@ -44,6 +46,12 @@ export const evaluation = defineSlide({
   layout: { columns: "even", dense: true },
   build({ text, figure, setAndReplay }) {
     para(text, "Inputs: the knot vector $A$, the control polygon on $Gr(A)$, the parameter $t$. Output: $f(t)$.");
+    para(
+      text,
+      "$A$ is the knot vector the algorithm works on: it starts as the lecture's " +
+        `$B = [${B.knots.join(",")}]$ (not the $A$ of slide 8) and gains a knot at each insertion.`,
+      { className: "caption" },
+    );
     const inserting = bullets(
       text,
       [
@@ -54,23 +62,30 @@ export const evaluation = defineSlide({
       ],
       { ordered: true, className: "algorithm" },
     )[1]!;
-    const status = para(text, "", { className: "eval-status" });
-    const why = para(text, "", { className: "caption" });
-    para(text, "This is de Boor's algorithm. Drag t, or play the steps.", { className: "caption" });
 
+    // Under the plot, room for the marker t and its name.
+    const margin = { top: 14, right: 16, bottom: 50, left: 40 };
     const fig = functionFigure(figure, {
       width: 640,
-      height: 440,
-      yDomain: [-0.5, 3.5],
+      height: 400,
+      yDomain: [-0.8, 3.5],
+      breakLabels: false,
+      margin,
       readonly: true,
       layers: ["history", "insertion", "greville", "marker", "answer"],
     });
     const f = fig.frame;
-    const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y });
+    // The weights of each insertion are not written on the figure: three new points close together.
+    const insertion = insertionLayer(f.layer("insertion"), { x: f.x, y: f.y, labels: false });
     const message = block(figure, "p", { className: "state-message", role: "status" });
+    const status = para(figure, "", { className: "eval-status" });
+    const why = para(figure, "", { className: "caption", from: INSERTIONS[0] });
+    why.classList.add("eval-why");
+    para(figure, "This is de Boor's algorithm. Drag $t$, or play the steps.", { className: "caption" });
+    const bottom = f.height - margin.bottom;
     const marker = parameterMarker(f.layer("marker"), {
       x: f.x,
-      baseline: f.height - 26,
+      baseline: bottom,
       top: 14,
       snap: (v) => snapValue(v, 0.05),
       onMove(t) {
@@ -88,16 +103,16 @@ export const evaluation = defineSlide({
       const polygons = [spline, ...run.steps.map((s) => s.spline)];
       const current = polygons[done]!;
       const making = now >= 0 && now < needed ? run.steps[now]! : null;
+      const reading = step.from("Read f(t) off the polygon");
       fig.draw(current, { visible: { polygon: making === null } });
       marker.draw(t);
-      // Every intermediate polygon so far, the older ones fainter.
+      // Every intermediate polygon so far, dashed under the current one.
       const history = polygons.slice(0, done).map((s, i) => ({ i, points: overGreville(s) }));
       f.layer("history")
         .selectAll<SVGPolylineElement, (typeof history)[number]>("polyline")
         .data(history)
         .join("polyline")
         .attr("class", "history-polygon")
-        .attr("opacity", (h) => 0.25 + (0.5 * (h.i + 1)) / Math.max(1, done))
         .attr("points", (h) => h.points.map((p) => `${r2(f.x(p[0]))},${r2(f.y(p[1]))}`).join(" "));
       insertion.draw(
         making === null
@@ -105,30 +120,44 @@ export const evaluation = defineSlide({
           : { before: overGreville(polygons[now]!), after: overGreville(making.spline), weights: making.weights },
         how.ms,
       );
-      // The Greville abscissae of the polygon on screen.
+      // The Greville abscissae of the polygon on screen, named where they are the point: when Gr(A) is
+      // computed, and where t has become one.
       const xi = step.from("Compute Gr(A)") ? greville(current.knots, current.degree) : [];
-      f.layer("greville")
-        .selectAll<SVGPathElement, number>("path")
-        .data(xi)
-        .join("path")
-        .attr("class", "greville-mark")
-        .attr("d", (x) => `M${r2(f.x(x))},${f.height - 26} l-5,9 l10,0 z`);
-      const answer = step.from("Read f(t) off the polygon") ? [{ x: t, y: run.value[0]! }] : [];
-      f.layer("answer")
-        .selectAll<SVGCircleElement, { x: number; y: number }>("circle")
-        .data(answer)
-        .join("circle")
-        .attr("class", "value")
-        .attr("r", 8)
+      const named = (i: number) => step.is("Compute Gr(A)") || (reading && i === run.index);
+      const marks = groups(f.layer("greville"), "greville-mark", xi, (g) => {
+        g.append("path");
+        g.append("text").attr("class", "greville-label").attr("text-anchor", "middle").attr("dy", "-0.35em");
+      });
+      marks.select("path").attr("d", (x) => `M${r2(f.x(x))},${bottom} l-5,9 l10,0 z`);
+      marks
+        .select("text")
+        .attr("x", (x) => r2(f.x(x)))
+        .attr("y", bottom)
+        .text((_x, i) => (named(i) ? `ξ${sub(i + 1)}` : ""));
+      const answer = reading ? [{ x: t, y: run.value[0]!, name: `q${sub(run.index + 1)}` }] : [];
+      const read = groups(f.layer("answer"), "answer", answer, (g) => {
+        g.append("circle").attr("class", "value").attr("r", 8);
+        g.append("text").attr("class", "point-label");
+      });
+      read
+        .select("circle")
         .attr("cx", (d) => r2(f.x(d.x)))
         .attr("cy", (d) => r2(f.y(d.y)));
+      // The value read off is the point qᵢ over t: named as the text names it, where nothing is in the way.
+      const names = read.select<SVGTextElement>("text").text((d) => d.name);
+      keepPlaced(f.svg.node(), "read-off", () =>
+        names.each(function (d) {
+          placeLabel(this, [f.x(d.x), f.y(d.y)], { prefer: [0, -1], clear: 11 });
+        }),
+      );
       const m = run.multiplicityBefore;
       why.textContent =
-        `t = ${formatFraction(t)} occurs ${m === 0 ? "nowhere" : times(m)} in A = [${B.knots.join(",")}], ` +
+        `t = ${formatFraction(t)} occurs ${m === 0 ? "nowhere" : times(m)} in B = [${B.knots.join(",")}], ` +
         `so it takes D − ${m} = ${needed} insertion${needed === 1 ? "" : "s"}` +
         `${m === spline.degree ? ": t is already a Greville abscissa" : ""}.`;
       inserting.classList.toggle("active", now >= 0);
-      if (step.before("Compute Gr(A)")) status.textContent = `A cubic on A; t = ${formatFraction(t)}.`;
+      if (step.before("Compute Gr(A)"))
+        status.textContent = `A = B, a cubic with ${spline.points.length} control values; t = ${formatFraction(t)}.`;
       else if (step.is("Compute Gr(A)")) {
         status.textContent =
           `Gr(A) = {${greville(spline.knots, spline.degree).map(formatFraction).join(", ")}}: ` +

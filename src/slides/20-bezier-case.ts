@@ -24,7 +24,7 @@ const INSERTIONS = [
 ] as const;
 
 export const bezierCase = defineSlide({
-  title: "The Bezier Case",
+  title: "The Bézier Case",
   pages: "20",
   notes: `
     On S = [0,0,0,1,1,1] the evaluation by insertion (left) and de Casteljau's construction (right) side by

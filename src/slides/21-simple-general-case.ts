@@ -3,8 +3,10 @@ import { axes } from "../figures/axes.js";
 import { fixed, fractionTex } from "../figures/fraction.js";
 import { frame, r2 } from "../figures/frame.js";
 import { tex } from "../figures/math.js";
-import { pieceColour } from "../figures/palette.js";
-import { basis, evaluateByInsertion, type Insertion, type Spline } from "../kernel/index.js";
+import { pieceColour, pieceDash } from "../figures/palette.js";
+import { knotAxis, sub } from "../figures/knotAxis.js";
+import { knotFrame } from "../figures/knotFrame.js";
+import { basis, evaluateByInsertion, greville, support, type Insertion, type Spline } from "../kernel/index.js";
 import { SMALL, agreement } from "../lecture/index.js";
 import { para } from "./layout.js";
 
@@ -71,7 +73,7 @@ export const simpleGeneralCase = defineSlide({
     "f(t) in p₁, p₂, p₃",
     "The coefficients are the basis functions",
   ],
-  layout: { columns: "even", dense: true },
+  layout: { columns: "even" },
   build({ text, figure }) {
     para(
       text,
@@ -89,22 +91,62 @@ export const simpleGeneralCase = defineSlide({
       .map((w) => tex(`f(t) = \\left(1 - (${w.w})\\right) q_${w.left} + (${w.w})\\, q_${w.right}`))
       .join("<br>");
     const d3 = para(text, "", { from: "f(t) in p₁, p₂, p₃", tag: "div", className: "formulas" });
+    // One term per line: a term never breaks.
     d3.innerHTML = tex(
-      "f(t) = p_1 \\frac{(2-t)^2}{2} + p_2 \\left[\\frac{(2-t)t}{2} + (2-t)(t-1)\\right] + p_3 (t-1)^2",
+      "\\begin{aligned} f(t) &= p_1 \\frac{(2-t)^2}{2} + p_3 (t-1)^2 \\\\ " +
+        "&+ p_2 \\left[\\frac{(2-t)t}{2} + (2-t)(t-1)\\right] \\end{aligned}",
+      true,
     );
-    para(
-      text,
-      "Corrected: the lecture prints the coefficient of $p_2$ as $\\frac{(2-t)t}{2} + \\frac{(2-t)(t-1)}{2}$. " +
-        "With that half, the three coefficients would sum to $1 - \\frac{(2-t)(t-1)}{2}$, not 1; the insertions " +
-        "and the basis functions agree on $(2-t)(t-1)$. The figure draws the printed coefficient dashed: it " +
-        "misses them.",
-      { from: "f(t) in p₁, p₂, p₃", className: "correction" },
+
+    // Before any insertion: the knots, t's span [1, 2], and the four points over their Greville abscissae,
+    // the three that play a role there marked (their supports meet the span).
+    const k = knotFrame(figure, { height: 120, layers: ["span", "axis", "points"] });
+    k.x.domain([SMALL.knots[0]!, SMALL.knots[SMALL.knots.length - 1]!]);
+    const axis = knotAxis(k.layer("axis"), { x: k.x, baseline: 58 });
+    axis.draw(SMALL.knots, SMALL.degree);
+    k.layer("span")
+      .append("rect")
+      .attr("class", "active-span")
+      .attr("x", r2(k.x(1)))
+      .attr("width", r2(k.x(2) - k.x(1)))
+      .attr("y", 14)
+      .attr("height", 48);
+    k.layer("span")
+      .append("text")
+      .attr("class", "t-label")
+      .attr("x", r2(k.x(1.5)))
+      .attr("y", 12)
+      .attr("text-anchor", "middle")
+      .text("t ∈ [1, 2]");
+    const xi = greville(SMALL.knots, SMALL.degree);
+    const plays = xi.map((_, i) => {
+      const [lo, hi] = support(SMALL.knots, SMALL.degree, i);
+      return lo < 2 && hi > 1;
+    });
+    const marks = k
+      .layer("points")
+      .selectAll("g")
+      .data(xi)
+      .join("g")
+      .attr("transform", (v) => `translate(${r2(k.x(v))},96)`);
+    marks
+      .append("circle")
+      .attr("r", 7)
+      .attr("class", (_v, i) => (plays[i] ? "handle readonly active-point" : "handle readonly idle-point"));
+    marks
+      .append("text")
+      .attr("class", "point-label")
+      .attr("y", "1.5em")
+      .attr("text-anchor", "middle")
+      .text((_v, i) => `p${sub(i)}`);
+    k.describe(
+      "The knots of [0,0,1,2,2], the span [1, 2] of t, and the four control points over their Greville " +
+        `abscissae; ${xi.flatMap((_v, i) => (plays[i] ? [`p${i}`] : [])).join(", ")} play a role on [1, 2].`,
     );
-    const check = para(text, "", { from: "The coefficients are the basis functions", className: "caption" });
 
     const f = frame(figure, {
       width: 620,
-      height: 400,
+      height: 270,
       x: [1, 2],
       y: [-0.05, 1.05],
       label: "",
@@ -118,12 +160,17 @@ export const simpleGeneralCase = defineSlide({
       xTicks: [1, 1.25, 1.5, 1.75, 2],
       yLabel: "coefficient",
     }).draw();
+    para(figure, "Dots: the coefficients from the insertions. Lines: the basis functions f₁, f₂, f₃.", {
+      className: "caption",
+      from: "f(t) in p₁, p₂, p₃",
+    });
     para(
       figure,
-      "Dots: each point's coefficient in f(t), from evaluating by insertion. Lines: the basis functions " +
-        "f₁, f₂, f₃ (numbered from 0, as on Basis Functions). Dashed: the printed coefficient of p₂.",
-      { className: "caption" },
+      "Corrected: the lecture halves the last term of $p_2$'s coefficient, ${(2-t)(t-1)/2}$ (dashed); then the " +
+        "coefficients would not sum to 1.",
+      { from: "f(t) in p₁, p₂, p₃", className: "correction" },
     );
+    const check = para(text, "", { from: "The coefficients are the basis functions", className: "caption" });
 
     // Nothing here changes with the state: the figure is drawn once, and the steps show its layers.
     const ts = Array.from({ length: 41 }, (_, i) => 1 + i / 40);
@@ -136,9 +183,21 @@ export const simpleGeneralCase = defineSlide({
       .selectAll("path")
       .data(roles)
       .join("path")
-      .attr("class", "basis")
+      .attr("class", (i) => `basis ${pieceDash(i - 1)}`)
       .attr("stroke", (i) => pieceColour(i - 1))
       .attr("d", (i) => path((_t, k) => fromBasis[k]![i]!));
+    // Each line named where the three are apart (colour is not the only cue).
+    const at = [1.1, 1.5, 1.9];
+    f.layer("basis")
+      .selectAll("text")
+      .data(roles)
+      .join("text")
+      .attr("class", "curve-name")
+      .attr("text-anchor", "middle")
+      .attr("x", (i) => r2(f.x(at[i - 1]!)))
+      .attr("y", (i) => r2(f.y(basis(UNIT.knots, UNIT.degree, at[i - 1]!)[i]!)))
+      .attr("dy", "-0.6em")
+      .text((i) => `f${sub(i)}`);
     const dots = roles.flatMap((i) => ts.flatMap((t, k) => (k % 2 === 0 ? [{ i, t, v: fromInsertion[k]![i]! }] : [])));
     f.layer("coef")
       .selectAll("circle")
@@ -158,8 +217,8 @@ export const simpleGeneralCase = defineSlide({
     fromInsertion.forEach((v, k) => v.forEach((x, i) => (gap = Math.max(gap, Math.abs(x - fromBasis[k]![i]!)))));
     const sumPrinted = (t: number) => (2 - t) ** 2 / 2 + printedP2(t) + (t - 1) ** 2;
     check.textContent =
-      `At ${ts.length} values of t in [1, 2] the coefficients from insertion and the basis functions are ` +
-      `${agreement(gap)}. The printed coefficients sum to ${fixed(sumPrinted(1.5))} at t = 3/2.`;
+      `At ${ts.length} values of t the insertions and the basis functions are ${agreement(gap)}; ` +
+      `the printed coefficients sum to ${fixed(sumPrinted(1.5))} at t = 3/2.`;
 
     return (_state, step) => {
       const dotted = step.from("f(t) in p₁, p₂, p₃");

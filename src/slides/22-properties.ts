@@ -2,10 +2,12 @@ import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { convexHull } from "../figures/hull.js";
+import { knotAxis, sub } from "../figures/knotAxis.js";
+import { knotFrame } from "../figures/knotFrame.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { parameterSlider } from "../figures/parameterSlider.js";
 import { xy, type XY } from "../figures/xy.js";
-import { basis, evaluate, evaluateMany, support, type Spline } from "../kernel/index.js";
+import { basis, distinctKnots, evaluate, evaluateMany, support, type Spline } from "../kernel/index.js";
 import { B, parameterState, planePoints } from "../lecture/index.js";
 import { block, bullets, para } from "./layout.js";
 
@@ -48,7 +50,7 @@ export const properties = defineSlide({
     t: parameterState(spline(POINTS), 2.6),
     p: planePoints(POINTS),
   },
-  layout: { columns: "even", dense: true },
+  layout: { columns: "even" },
   build({ text, figure, set, state }) {
     para(text, "From the evaluation procedure, certain properties are obvious:");
     bullets(text, [
@@ -65,7 +67,6 @@ export const properties = defineSlide({
         "Locality",
       ],
     ]);
-    const status = para(text, "", { className: "caption" });
     const slider = parameterSlider(figure, {
       min: low,
       max: high,
@@ -81,6 +82,8 @@ export const properties = defineSlide({
       layers: ["moved"],
       over: ["point"],
       samplesPerSpan: 50,
+      height: 380,
+      margin: { top: 24, right: 64, bottom: 24, left: 24 },
       onMove(i, to) {
         const before = state().p;
         if (!dragging) moved = { index: i, before };
@@ -88,8 +91,19 @@ export const properties = defineSlide({
         message.textContent = set({ p: before.map((q, j) => (j === i ? to : q)) }) ?? "";
       },
       onEnd: () => (dragging = false),
+      name: (i) => `p${i + 1}`,
     });
     const f = fig.frame;
+    // The knot axis of B under the plane: where t is, and the span [β_i, β_(i+1)) it is in.
+    const k = knotFrame(figure, { height: 96, layers: ["span", "axis", "t"] });
+    k.x.domain([low, high]);
+    k.describe(`The knots of B = [${B.knots.join(", ")}], and t on them.`);
+    const axis = knotAxis(k.layer("axis"), { x: k.x, baseline: 48 });
+    axis.draw(B.knots, B.degree);
+    const span = k.layer("span").append("rect").attr("class", "active-span").attr("y", 8).attr("height", 44);
+    const tLine = k.layer("t").append("line").attr("class", "parameter-line").attr("y1", 4).attr("y2", 52);
+    const tText = k.layer("t").append("text").attr("class", "t-label").attr("y", 4).attr("dy", "-0.3em");
+    const status = para(figure, "", { className: "caption" });
 
     return ({ t, p }, step, how) => {
       // A link, Reset, or a step back before Locality forgets the last move.
@@ -99,7 +113,23 @@ export const properties = defineSlide({
       const w = basis(s.knots, s.degree, t);
       const active = w.flatMap((v, i) => (v > 0 ? [i] : []));
       const convex = step.from("f(t) is a convex combination");
-      fig.draw(s, { points: { classOf: (i) => (convex && active.includes(i) ? "active-point" : null) } });
+      // Each point named; once the step is reached, the weight of each point that plays a role beside its name.
+      fig.draw(s, {
+        points: {
+          classOf: (i) => (convex && active.includes(i) ? "active-point" : null),
+          textOf: (i) => (convex && active.includes(i) ? `p${sub(i + 1)}: ${w[i]!.toFixed(2)}` : `p${sub(i + 1)}`),
+        },
+      });
+      // The span of t: between the distinct knots around it (the last span is closed).
+      const values = distinctKnots(B.knots, B.degree);
+      const j = Math.max(0, Math.min(values.length - 2, values.filter((v) => v <= t).length - 1));
+      const [from, to] = [values[j]!, values[j + 1]!];
+      span.attr("x", r2(k.x(from))).attr("width", r2(k.x(to) - k.x(from)));
+      tLine.attr("x1", r2(k.x(t))).attr("x2", r2(k.x(t)));
+      tText
+        .attr("x", r2(k.x(t)))
+        .attr("text-anchor", t < (low + high) / 2 ? "start" : "end")
+        .text(`t = ${formatFraction(t)}`);
       const hull = convex ? [convexHull(active.map((i) => p[i]!))] : [];
       f.layer("hull")
         .selectAll("polygon")
@@ -141,9 +171,11 @@ export const properties = defineSlide({
         .attr("d", (d) => d);
       const first = active[0]! + 1;
       const last = active[active.length - 1]! + 1;
+      const sum = w.reduce((x, y) => x + y, 0);
       status.textContent =
         `At t = ${formatFraction(t)} the points p${first} to p${last} play a role, with weights ` +
-        `${active.map((i) => w[i]!.toFixed(3)).join(", ")} (they sum to ${w.reduce((x, y) => x + y, 0).toFixed(3)}).` +
+        `${active.map((i) => w[i]!.toFixed(3)).join(", ")} (they sum to ` +
+        `${Math.abs(sum - 1) < 1e-12 ? "1" : sum.toFixed(3)}).` +
         movedText;
       f.describe(`A cubic B-spline on [${B.knots.join(",")}] with ${p.length} control points. ${status.textContent}`);
     };

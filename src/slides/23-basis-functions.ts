@@ -1,20 +1,16 @@
 import { defineSlide } from "../deck/slide.js";
 import { basisFigure } from "../figures/basisFigure.js";
 import { formatFraction } from "../figures/fraction.js";
-import { functionFigure } from "../figures/functionFigure.js";
+import { r2 } from "../figures/frame.js";
+import { functionFigure, type FunctionFigure } from "../figures/functionFigure.js";
 import { sub } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
 import { pieceColour } from "../figures/palette.js";
-import { basis, dimension, support } from "../kernel/index.js";
+import { basis, dimension, distinctKnots, greville, support } from "../kernel/index.js";
 import { B, SMALL, VALID_EXAMPLES, agreement, functionSpline, knotState } from "../lecture/index.js";
 import { block, para, paras } from "./layout.js";
 
-const UNIT_STEPS = [
-  "f₀: the polygon [1, 0, 0, 0]",
-  "f₁: [0, 1, 0, 0]",
-  "f₂: [0, 0, 1, 0]",
-  "f₃: [0, 0, 0, 1]",
-] as const;
+const UNIT_STEPS = ["f₀ of [1, 0, 0, 0]", "f₁ of [0, 1, 0, 0]", "f₂ of [0, 0, 1, 0]", "f₃ of [0, 0, 0, 1]"] as const;
 
 /** The spline of [0,0,1,2,2] whose control polygon is 1 in place i + 1 and 0 elsewhere: f_i. */
 const unit = (i: number) =>
@@ -23,63 +19,127 @@ const unit = (i: number) =>
     UNIT_STEPS.map((_, j) => (j === i ? 1 : 0)),
   );
 
+/** A panel's size in SVG units: about its size in CSS pixels on the 1280x720 stage (four side by side). */
+const PANEL = { width: 280, height: 262 };
+/**
+ * Room round the plot, in SVG units: left for the y ticks, below for two rows of labels (the ticks,
+ * then the ξᵢ). On a phone a panel is narrower (two side by side), so one unit is more than a pixel
+ * there: the margins leave room for labels of up to 21 units (13 px at 1.6 units a pixel).
+ */
+const MARGIN = { top: 14, right: 20, bottom: 68, left: 50 };
+
 export const basisFunctions = defineSlide({
   title: "Basis Functions",
   pages: "23",
   notes: `
     What the basis functions are: for [0,0,1,2,2], which needs 4 control points, $f_i$ is the spline whose
-    control polygon is 1 in one place and 0 elsewhere. Four panels, one per polygon.
+    control polygon is 1 in one place and 0 elsewhere. Four panels, one per polygon; the control values
+    stand over the Greville abscissae $\\xi_0 = 0$, $\\xi_1 = 1/2$, $\\xi_2 = 3/2$, $\\xi_3 = 2$.
 
-    Steps: "f₀: the polygon [1, 0, 0, 0]", "f₁: [0, 1, 0, 0]", "f₂: [0, 0, 1, 0]", "f₃: [0, 0, 0, 1]" bring in
-    one panel each. Point out that $f_0$ and $f_3$ reach 1 at the ends, while $f_1$ and $f_2$ stay below 1 and
-    straddle the breakpoint.
+    Step 0 shows the four polygons only. Steps "f₀ of [1, 0, 0, 0]", "f₁ of [0, 1, 0, 0]", "f₂ of [0, 0, 1, 0]"
+    and "f₃ of [0, 0, 0, 1]" draw the function of each polygon in its panel. $f_0$ and $f_3$ reach 1 at the ends;
+    $f_1$ and $f_2$ stay below 1 and straddle the breakpoint 1.
 
-    Ask the room: why are 4 functions enough for every member of $V([0,0,1,2,2])$? Answer: $\\dim V = 4$ (the
-    small example), and any member is $\\sum_i p_i f_i$: its control values are its coordinates in this basis.
+    Ask the room, before each step: what will this function look like? It follows its polygon, smoothed, and is
+    0 on a span where the $D + 1 = 3$ values acting there are 0 (locality). Why are 4 functions enough? Because
+    $\\dim V = 4$, and any member is $\\sum_i p_i f_i$.
 
-    Misconception: a basis function is not a piece. The space has 2 pieces and 4 basis functions; $f_1$ and
-    $f_2$ each live on both intervals and are themselves $C^1$ quadratic splines of $V$. The lecture numbers
+    Misconception: a basis function is not a piece. $f_1$ and $f_2$ live on both intervals. The lecture numbers
     them from 0 here, while "A Simple general Case" numbered the points from 1: say which you mean.
   `,
   steps: UNIT_STEPS,
-  layout: { columns: "text", dense: true },
-  build({ text, figure }) {
+  layout: { dense: true },
+  build({ root }) {
+    root.classList.add("basis-functions");
     para(
-      text,
+      root,
       "What then are the basis functions? Let $\\beta$ be a knot vector, say $[0\\,0\\,1\\,2\\,2]$, which we have " +
         "seen needs 4 control points. The basis functions $f_i(t)$ for $i = 0, \\ldots, 3$ correspond to the " +
         "control polygons",
     );
-    para(text, "$\\{[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]\\}$", {
+    // One formula per polygon, so that on a narrow screen the list breaks between them.
+    para(root, "$\\{[1, 0, 0, 0],$ $[0, 1, 0, 0],$ $[0, 0, 1, 0],$ $[0, 0, 0, 1]\\}$", {
       tag: "div",
       className: "display-math",
     });
     para(
-      text,
-      "Each is the function whose control polygon is 1 at one Greville abscissa and 0 at the others. " +
+      root,
+      "Each is the function whose control polygon is 1 at one Greville abscissa $\\xi_i$ and 0 at the others. " +
         "Any member of $V$ is $\\sum_i p_i f_i$.",
     );
-    const grid = block(figure, "div", { className: "basis-grid" });
-    const panels = UNIT_STEPS.map((name, i) => {
-      const fig = functionFigure(block(grid, "div", { from: name }), {
-        width: 300,
-        height: 190,
-        yDomain: [-0.1, 1.1],
+    const grid = block(root, "div", { className: "basis-grid" });
+    const xi = greville(SMALL.knots, SMALL.degree);
+    // The x labels: every knot and every Greville abscissa, once each.
+    const ticks = [...new Set([...distinctKnots(SMALL.knots, SMALL.degree), ...xi])].sort((a, b) => a - b);
+    const panels = UNIT_STEPS.map((_, i) => {
+      const cell = block(grid, "div", { className: "basis-cell" });
+      para(cell, `$f_${i}$ of $[${UNIT_STEPS.map((__, j) => (j === i ? 1 : 0)).join(", ")}]$`, {
+        className: "basis-name",
+      });
+      const fig = functionFigure(cell, {
+        ...PANEL,
+        yDomain: [-0.06, 1.08],
         readonly: true,
-        yLabel: `f${sub(i)}`,
-        margin: { top: 12, right: 10, bottom: 22, left: 30 },
+        yLabel: "",
+        // The slide writes the tick labels itself, far enough below the axis to clear the points on it.
+        xTicks: () => [],
+        yTicks: [],
+        breakLabels: false,
+        margin: MARGIN,
+        layers: ["labels"],
         pieces: { colourOf: () => pieceColour(i) },
       });
       const peak = Math.max(...Array.from({ length: 21 }, (_, s) => basis(SMALL.knots, SMALL.degree, s / 10)[i]!));
       return { i, fig, peak };
     });
-    return () => {
-      // Nothing here depends on the state or the step: the cells appear by their data-from.
+    /** The tick labels and the ξᵢ under the axis, in em below it, clear of the points on it. */
+    function label(fig: FunctionFigure): void {
+      const f = fig.frame;
+      const yZero = r2(f.y(0));
+      const labels = f.layer("labels");
+      labels
+        .selectAll("text.x-tick")
+        .data(ticks)
+        .join("text")
+        .attr("class", "tick-label x-tick")
+        .attr("x", (v) => r2(f.x(v)))
+        .attr("y", yZero)
+        .attr("dy", "1.7em")
+        .attr("text-anchor", "middle")
+        .text((v) => formatFraction(v));
+      labels
+        .selectAll("text.xi-label")
+        .data(xi)
+        .join("text")
+        .attr("class", "xi-label")
+        .attr("x", (v) => r2(f.x(v)))
+        .attr("y", yZero)
+        .attr("dy", "3em")
+        .attr("text-anchor", "middle")
+        .text((_, j) => `ξ${sub(j)}`);
+      labels
+        .selectAll("text.y-tick")
+        .data([0, 0.5, 1])
+        .join("text")
+        .attr("class", "tick-label y-tick")
+        .attr("x", r2(f.x.range()[0]!))
+        .attr("y", (v) => r2(f.y(v)))
+        .attr("dx", "-0.8em")
+        .attr("dy", "0.35em")
+        .attr("text-anchor", "end")
+        .text((v) => formatFraction(v));
+    }
+    return (_state, step) => {
+      // Step 0 shows the four polygons; each step draws the function of one of them.
       for (const { i, fig, peak } of panels) {
-        fig.draw(unit(i));
+        const drawn = step.from(UNIT_STEPS[i]!);
+        fig.draw(unit(i), { visible: { graph: drawn } });
+        label(fig);
         fig.frame.describe(
-          `The basis function f${i} of [0,0,1,2,2]: the function of the control polygon with 1 in place ${i + 1}; ` +
-            `its peak is ${peak.toFixed(2)}.`,
+          drawn
+            ? `The basis function f${i} of [0,0,1,2,2]: the function of the control polygon with 1 in place ` +
+                `${i + 1}; its peak is ${peak.toFixed(2)}.`
+            : `The control polygon of f${i}: 1 at ξ${sub(i)}, 0 at the other Greville abscissae of [0,0,1,2,2].`,
         );
       }
     };
@@ -130,9 +190,10 @@ export const basisFunctionsAny = defineSlide({
     /** The basis function pointed at or focused (transient: a link does not keep it). */
     let focused: number | null = null;
     let count = 0;
+    // About one SVG unit a pixel on the 1280x720 stage, and not much more upright: labels clear of the axis.
     const bf = basisFigure(figure, {
-      width: 620,
-      height: 330,
+      width: 480,
+      height: 340,
       y: [-0.05, 1.1],
       margin: { top: 14, right: 16, bottom: 26, left: 36 },
       yTicks: [0, 0.5, 1],

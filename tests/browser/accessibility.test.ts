@@ -57,6 +57,49 @@ describe("accessibility", () => {
     await page.context().close();
   }, 300_000);
 
+  it("has no serious or critical axe-core violation in the dark and contrast themes at each last step", async () => {
+    const found: string[] = [];
+    for (const theme of ["dark", "contrast"]) {
+      const { page } = await open(deckUrl(`index.html?theme=${theme}`));
+      expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe(theme);
+      const shape = await deckShape(page);
+      await page.addScriptTag({ content: axeSource });
+      for (const [i, slide] of shape.entries()) {
+        await page.evaluate(([s, k]) => (location.hash = `#/${s}/${k}`), [i + 1, slide.steps]);
+        await page.waitForFunction(
+          ([s, k]) =>
+            document.querySelector(".deck")?.getAttribute("data-slide") === String(s) &&
+            document.querySelector(".deck")?.getAttribute("data-step") === String(k),
+          [i + 1, slide.steps],
+        );
+        const violations = await page.evaluate(async () => {
+          const axe = (
+            window as unknown as { axe: { run(c: unknown, o: unknown): Promise<{ violations: Violation[] }> } }
+          ).axe;
+          const result = await axe.run(
+            { include: [["section.slide:not([hidden])"], [".bar"]] },
+            { resultTypes: ["violations"] },
+          );
+          return result.violations.map((v) => ({
+            id: v.id,
+            impact: v.impact,
+            help: v.help,
+            nodes: v.nodes.map((n) => ({ target: n.target })),
+          }));
+        });
+        for (const v of violations) {
+          if (v.impact === "serious" || v.impact === "critical")
+            found.push(
+              `${theme}, slide ${i + 1} step ${slide.steps}: ${v.id} (${v.impact}) ${v.help}: ` +
+                v.nodes.map((n) => n.target.join(" ")).join(", "),
+            );
+        }
+      }
+      await page.context().close();
+    }
+    expect(found).toEqual([]);
+  }, 300_000);
+
   it("announces the slide change once, names every figure by what it shows, focuses the new title", async () => {
     const { page } = await open(deckUrl("index.html#/1"));
     await page.keyboard.press("ArrowRight");

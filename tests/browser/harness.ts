@@ -138,7 +138,7 @@ export const SLIDE = {
   "The Knot Insertion": 17,
   Pictorially: 18,
   Evaluation: 19,
-  "The Bezier Case": 20,
+  "The Bézier Case": 20,
   "A Simple general Case": 21,
   Properties: 22,
   "Basis Functions": 23,
@@ -147,6 +147,15 @@ export const SLIDE = {
   "Decoupling: the insertions": 26,
   "Decoupling: the Bézier pieces": 27,
   "Wrap-Up": 28,
+  "de Boor's Triangular Table": 29,
+  "End Conditions: Clamped": 30,
+  "End Conditions: Floating": 31,
+  "End Conditions: Closed": 32,
+  "Subdivision: Corner Cutting": 33,
+  "Subdivision: Lane and Riesenfeld": 34,
+  "Tensor-Product Surfaces": 35,
+  "Surfaces: Curves of Curves": 36,
+  "Surfaces: Decoupling and Dimension": 37,
 } as const;
 
 /** The text a reader sees, with each formula written as its TeX (KaTeX keeps it in an annotation). */
@@ -172,4 +181,35 @@ export async function drag(page: Page, selector: string, i: number, dx: number, 
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + dx, box.y + box.height / 2 + dy, { steps: 4 });
   await page.mouse.up();
+  await settledAddress(page);
+}
+
+/**
+ * Waits until the address stops changing: the deck writes it after the paint, so right after a
+ * gesture it may still show an earlier move (two frames with no change).
+ */
+export async function settledAddress(page: Page): Promise<string> {
+  for (;;) {
+    const was = page.url();
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    if (page.url() === was) return was;
+  }
+}
+
+/**
+ * Shows slide `slide` (1-based) at step `step` through the address, as a link would, and waits
+ * until the deck says it is there and nothing is moving.
+ */
+export async function showStep(page: Page, slide: number, step: number): Promise<void> {
+  await page.evaluate(([s, k]) => (location.hash = `#/${s}/${k}`), [slide, step]);
+  await page.waitForFunction(
+    ([s, k]) =>
+      document.querySelector(".deck")?.getAttribute("data-slide") === String(s) &&
+      document.querySelector(".deck")?.getAttribute("data-step") === String(k) &&
+      document.documentElement.dataset.animating !== "true",
+    [slide, step],
+  );
+  // And until that is painted: a figure shown for the first time learns its size (its --u, from a
+  // ResizeObserver) in the frame that paints it, not before.
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
 }

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { deckShape, deckUrl, onScreen, SHOTS, SLIDE, useBrowser, visibleMarkup } from "./harness.js";
+import { deckShape, deckUrl, onScreen, settledAddress, SHOTS, SLIDE, useBrowser, visibleMarkup } from "./harness.js";
 
 const KV = SLIDE["Knot Vector"];
 
@@ -72,7 +72,9 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.mouse.move(box.x + 20, box.y - 60, { steps: 3 });
     await page.mouse.up();
     await expect.poll(() => page.url()).toMatch(/\?p=.*&moved=1$/);
-    const [before, path, link] = [await handles(), await curve(), page.url()];
+    // The address is written after the paint: the last move's, once it stops changing.
+    const link = await settledAddress(page);
+    const [before, path] = [await handles(), await curve()];
     // Away and back, and from the link in a fresh page: the same points and curve.
     await page.locator("section.slide:not([hidden]) h2").focus();
     await page.keyboard.press("ArrowLeft");
@@ -254,9 +256,12 @@ describe("the deck in a real browser, served from a sub-path", () => {
       hasTouch: true,
     });
     expect(await phone.page.locator(".deck").getAttribute("class")).toMatch(/portrait/);
+    // Upright, the stage is the screen's width and the height under the bar: phone-sized type, no letterbox.
     const p = await phone.page.locator(".stage").boundingBox();
-    expect(p!.width).toBeLessThanOrEqual(391);
-    expect(p!.height / p!.width).toBeCloseTo(16 / 9, 2);
+    const bar = await phone.page.locator(".bar").boundingBox();
+    expect(p!.width).toBeCloseTo(390, 0);
+    expect(p!.y).toBeCloseTo(bar!.y + bar!.height, 0);
+    expect(p!.height).toBeCloseTo(844 - bar!.height, 0);
     await phone.page.screenshot({ path: `${SHOTS}/phone-390x844.png` });
     await projector.page.context().close();
     await phone.page.context().close();

@@ -1,6 +1,9 @@
 import { readFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
+import type { Page } from "playwright-core";
 import { describe, expect, inject, it } from "vitest";
+import { B, O } from "../../src/lecture/index.js";
+import { slides } from "../../src/slides/index.js";
 import { deckShape, deckUrl, onScreen, SHOTS, SLIDE, useBrowser } from "./harness.js";
 
 const KV = SLIDE["Knot Vector"];
@@ -170,6 +173,24 @@ describe("embedding in a course page on another origin", () => {
   });
 });
 
+/** The controls the printed pages show in print media, by page: there should be none. */
+const printedControls = (page: Page) =>
+  page
+    .locator(".print-page")
+    .evaluateAll((pages) =>
+      pages.flatMap((p) =>
+        [...p.querySelectorAll<HTMLElement>("button, input, select, textarea")]
+          .filter((el) => el.checkVisibility({ visibilityProperty: true }))
+          .map((el) => `${p.getAttribute("aria-label")}: ${el.outerHTML.slice(0, 80)}`),
+      ),
+    );
+
+/** A string as a regular expression that matches it literally. */
+const escape = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, "\\$&");
+
+/** The number of pages of a PDF. */
+const pdfPages = (pdf: Buffer) => (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+
 describe("printing", () => {
   it("?print lays out one page per slide and one per step of an animated slide", async () => {
     const shape = await (async () => {
@@ -186,9 +207,51 @@ describe("printing", () => {
     expect(footers[1]).toBe(`2 / ${shape.length} · step 0 of 4`);
     expect(footers[2]).toBe(`2 / ${shape.length} · step 1 of 4: Option 1: one Bézier curve`);
     await page.emulateMedia({ media: "print" });
+    expect(await printedControls(page)).toEqual([]);
     const pdf = await page.pdf({ width: "1280px", height: "720px", printBackground: true, preferCSSPageSize: true });
-    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
-    expect(pages).toBe(expected);
+    expect(pdfPages(pdf)).toBe(expected);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("?print=slides prints one page per slide at its last step, its fields as text and no control", async () => {
+    const { page, errors } = await open(deckUrl("index.html?print=slides"));
+    expect(Number(await page.locator("#print").getAttribute("data-pages"))).toBe(slides.length);
+    const pages = page.locator(".print-page");
+    expect(await pages.count()).toBe(slides.length);
+    const read = await pages.evaluateAll((sections) =>
+      sections.map((s) => ({
+        title: s.querySelector(".slide-title")?.textContent ?? "",
+        later: s.querySelectorAll(".later").length,
+        footer: s.querySelector(".print-footer")?.textContent ?? "",
+      })),
+    );
+    read.forEach((p, i) => {
+      const spec = slides[i]!;
+      const last = spec.steps.length;
+      expect(p.title).toBe(spec.title);
+      expect(p.later, `${spec.title}: everything of its last step is shown`).toBe(0);
+      expect(p.footer).toBe(`${i + 1} / ${slides.length}${last > 0 ? ` · its last step, ${last} of ${last}` : ""}`);
+    });
+    // A knot field prints its knot vector and degree as text; a slider its value; a choice the one chosen.
+    const page_ = (title: string) => pages.nth(slides.findIndex((s) => s.title === title));
+    const knots = (k: { knots: readonly number[] }) => `[${k.knots.join(", ")}]`;
+    expect(await page_("Knot Vector").locator(".knot-editor").innerText()).toMatch(
+      new RegExp(`^Knot vector\\s+${escape(knots(O))}\\s+degree D\\s+= ${O.degree}\\s*$`),
+    );
+    expect(await page_("Free Dimensions").locator(".print-value").first().innerText()).toBe(knots(B));
+    expect(await page_("Greville Abscissa").locator(".t-slider").innerText()).toMatch(/^degree n\s+=\s+3$/);
+    expect(await page_("The de Casteljau procedure").locator(".t-slider").innerText()).toMatch(/^t\s+=\s+2\/5$/);
+    expect(await page_("Defect").locator(".defect-controls").innerText()).toMatch(/^defect d at α₂ =\s+\d$/);
+    // The insert field holds nothing: it is left out, label and all.
+    expect(await page_("Pictorially, a larger example").locator(".insert-field").innerText()).toBe("");
+    await page.emulateMedia({ media: "print" });
+    expect(await printedControls(page)).toEqual([]);
+    const pdf = await page.pdf({ width: "1280px", height: "720px", printBackground: true, preferCSSPageSize: true });
+    expect(pdfPages(pdf)).toBe(slides.length);
+    for (const title of ["Knot Vector", "Defect", "Greville Abscissa"]) {
+      await page_(title).screenshot({ path: `${SHOTS}/print-slides-${SLIDE[title as keyof typeof SLIDE]}.png` });
+    }
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -197,8 +260,10 @@ describe("printing", () => {
     const { page } = await open(deckUrl("index.html#/2/1"));
     await page.emulateMedia({ media: "print" });
     const pdf = await page.pdf({ width: "1280px", height: "720px", printBackground: true, preferCSSPageSize: true });
-    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
-    expect(pages).toBe(Number(await page.locator("#print").getAttribute("data-pages")));
+    expect(pdfPages(pdf)).toBe(Number(await page.locator("#print").getAttribute("data-pages")));
+    // The deck's bar, step controls and Reset stay off the paper.
+    expect(await printedControls(page)).toEqual([]);
+    expect(await page.locator("#app").isVisible()).toBe(false);
     await page.context().close();
   });
 });

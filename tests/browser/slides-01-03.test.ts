@@ -40,6 +40,32 @@ const settled = (page: Page) =>
   );
 const toast = (page: Page) => page.locator(".toast");
 const reset = (page: Page) => on(page, "button.slide-reset");
+/**
+ * The texts of the visible figure's labels of `selector` that a curve of `curves` runs through:
+ * each curve sampled every 2 px on screen, against each label's box.
+ */
+const labelsOnCurves = (page: Page, selector: string, curves: string) =>
+  on(page, "svg.figure")
+    .first()
+    .evaluate(
+      (svg, [labels, paths]) => {
+        const points = [...svg.querySelectorAll<SVGPathElement>(paths!)].flatMap((p) => {
+          const m = p.getScreenCTM()!;
+          const length = p.getTotalLength();
+          return Array.from({ length: Math.ceil(length / 2) + 1 }, (_, i) => {
+            const q = p.getPointAtLength(Math.min(length, 2 * i));
+            return new DOMPoint(q.x, q.y).matrixTransform(m);
+          });
+        });
+        return [...svg.querySelectorAll(labels!)]
+          .filter((t) => {
+            const b = t.getBoundingClientRect();
+            return points.some((q) => q.x >= b.left && q.x <= b.right && q.y >= b.top && q.y <= b.bottom);
+          })
+          .map((t) => t.textContent);
+      },
+      [selector, curves],
+    );
 
 describe("B-Splines (the title)", () => {
   it("moves a point with the pointer, the curve with it, and keeps the move in the link", async () => {
@@ -165,6 +191,19 @@ describe("An Issue", () => {
     await page.context().close();
   });
 
+  it("draws the cost chart's bars as tall as de Casteljau's count for 2 to 24 points, this one marked", async () => {
+    const { page } = await open(url("An Issue", "/3"));
+    const bars = on(page, "rect.cost-bar");
+    await expect.poll(() => bars.count()).toBe(23);
+    const heights = await bars.evaluateAll((rs) => rs.map((r) => r.getBoundingClientRect().height));
+    const counts = Array.from({ length: 23 }, (_, i) => ((i + 2) * (i + 1)) / 2);
+    heights.forEach((h, i) => expect(h / heights[22]!).toBeCloseTo(counts[i]! / counts[22]!, 2));
+    expect(await on(page, "rect.cost-bar.current").count()).toBe(1);
+    expect(await bars.nth(9).getAttribute("class")).toContain("current");
+    expect(await on(page, "text.chart-tick").allTextContents()).toEqual(["2", "13", "24"]);
+    await page.context().close();
+  });
+
   it("adds a point where the figure is clicked, and refuses a 25th", async () => {
     const { page } = await open(url("An Issue"));
     const box = (await on(page, ".column-figure svg.figure").boundingBox())!;
@@ -266,8 +305,8 @@ describe("Option 2", () => {
     const { page, errors } = await open(url("Option 2", "/3"));
     expect(await verdicts(page)).toEqual(["C1", "C0"]);
     expect(await status(page).allInnerTexts()).toEqual([
-      "At p2: C¹: the tangents agree (2.40, -3.60) and (2.40, -3.60)",
-      "At p3: only C⁰: the tangents point different ways (2.40, 3.00) and (1.80, 5.40)",
+      "At p₂: C¹: the tangents agree (2.40, -3.60) and (2.40, -3.60)",
+      "At p₃: only C⁰: the tangents point different ways (2.40, 3.00) and (1.80, 5.40)",
     ]);
     expect(await on(page, "line.tangent").count()).toBe(4);
     const names = await labels(page);
@@ -279,16 +318,16 @@ describe("Option 2", () => {
     const at2 = tangents(dragged, 1);
     await expect
       .poll(() => status(page).first().innerText())
-      .toBe(`At p2: only C⁰: the tangents point different ways ${fmt(at2.left)} and ${fmt(at2.right)}`);
-    await on(page, "button", { hasText: "Make C¹ at p3" }).click();
-    await on(page, "button", { hasText: "Make C¹ at p2" }).click();
+      .toBe(`At p₂: only C⁰: the tangents point different ways ${fmt(at2.left)} and ${fmt(at2.right)}`);
+    await on(page, "button", { hasText: "Make C¹ at p₃" }).click();
+    await on(page, "button", { hasText: "Make C¹ at p₂" }).click();
     await expect.poll(() => verdicts(page)).toEqual(["C1", "C1"]);
     // Each button mirrors the point before the junction through it (a link keeps 3 decimals).
     const mirror = (j: number) => (c: 0 | 1) => Number((2 * dragged[3 * j]![c] - dragged[3 * j - 1]![c]).toFixed(3));
     const made = dragged.map((p, i): XY => (i === 4 || i === 7 ? [mirror((i - 1) / 3)(0), mirror((i - 1) / 3)(1)] : p));
     await expect.poll(() => linkPoints(page)).toEqual(made);
     const { left, right } = tangents(made, 2);
-    expect(await status(page).nth(1).innerText()).toBe(`At p3: C¹: the tangents agree ${fmt(left)} and ${fmt(right)}`);
+    expect(await status(page).nth(1).innerText()).toBe(`At p₃: C¹: the tangents agree ${fmt(left)} and ${fmt(right)}`);
     await page.screenshot({ path: `${SHOTS}/option-2-made-c1.png` });
     await reset(page).click();
     await expect.poll(() => verdicts(page)).toEqual(["C1", "C0"]);
@@ -315,7 +354,7 @@ describe("Option 2", () => {
     expect(await verdicts(page)).toEqual(["G1", "C0"]);
     const { left, right } = tangents(g1, 1);
     expect(await status(page).first().innerText()).toBe(
-      `At p2: only C⁰: the tangents are collinear but not in proportion (G¹) ${fmt(left)} and ${fmt(right)}`,
+      `At p₂: only C⁰: the tangents are collinear but not in proportion (G¹) ${fmt(left)} and ${fmt(right)}`,
     );
     expect(fmt(right)).toBe("(1.20, -1.80)");
     expect((await labels(page))[4]).toBe("control point 5 at (3.20, 1.60)");
@@ -336,6 +375,18 @@ describe("Option 2", () => {
     await page.context().close();
   });
 
+  it("names the junctions p₁ to p₄ and the curves C₁ to C₃ on the figure, as the text does, off them", async () => {
+    const { page } = await open(url("Option 2", "/3"));
+    expect(await on(page, "text.point-label").allTextContents()).toEqual(["p₁", "p₂", "p₃", "p₄"]);
+    expect(await on(page, "text.bezier-name").allTextContents()).toEqual(["C₁", "C₂", "C₃"]);
+    expect(await labelsOnCurves(page, "text.point-label, text.bezier-name", "path.curve")).toEqual([]);
+    // They follow a drag: p₂ moved far up keeps its name beside it, and C₂'s name leaves its curve alone.
+    await drag(page, POINT, 3, 0, -120);
+    await settled(page);
+    expect(await labelsOnCurves(page, "text.point-label, text.bezier-name", "path.curve")).toEqual([]);
+    await page.context().close();
+  });
+
   it("refuses to make C¹ when the mirrored point would leave the figure, and says so beside the buttons", async () => {
     const far: XY[] = [
       [0.4, 0.8],
@@ -350,17 +401,17 @@ describe("Option 2", () => {
       [7.6, 1.2],
     ];
     const { page } = await open(url("Option 2", `/3?p=${writePoints(far)}`));
-    await on(page, "button", { hasText: "Make C¹ at p3" }).click();
-    // The mirror of (2, 0.6) through p3 = (5.4, 1.6) is (8.8, 2.6): right of x = 8.
+    await on(page, "button", { hasText: "Make C¹ at p₃" }).click();
+    // The mirror of (2, 0.6) through p₃ = (5.4, 1.6) is (8.8, 2.6): right of x = 8.
     await expect
       .poll(() => refusal(page).innerText())
       .toBe(
-        "The mirror of the point before p3 falls outside the figure, at (8.80, 2.60): " +
-          "drag that point closer to p3 first.",
+        "The mirror of the point before p₃ falls outside the figure, at (8.80, 2.60): " +
+          "drag that point closer to p₃ first.",
       );
     expect(await verdicts(page)).toEqual(["C1", "C0"]);
     expect(linkPoints(page)).toEqual(far);
-    await on(page, "button", { hasText: "Make C¹ at p2" }).click();
+    await on(page, "button", { hasText: "Make C¹ at p₂" }).click();
     await expect.poll(() => refusal(page).innerText()).toBe("");
     await page.context().close();
   });

@@ -2,7 +2,7 @@ import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
 import { readNumber } from "../../src/deck/codecs.js";
 import { fixed } from "../../src/figures/fraction.js";
-import { countDimension, polynomialPieces, type Spline } from "../../src/kernel/index.js";
+import { countDimension, evaluate, greville, polynomialPieces, type Spline } from "../../src/kernel/index.js";
 import {
   B,
   DEFECT_AT,
@@ -12,7 +12,7 @@ import {
   PIECEWISE_VALUES,
   defectSpline,
 } from "../../src/lecture/index.js";
-import { drag, on, url, useBrowser, visibleMarkup } from "./harness.js";
+import { drag, on, readText, url, useBrowser, visibleMarkup } from "./harness.js";
 
 const { open } = useBrowser();
 
@@ -53,40 +53,65 @@ const pictureRows = (values: readonly number[]) =>
 const handleValues = (page: Page) =>
   on(page, "circle.handle").evaluateAll((cs) => cs.map((c) => (c.getAttribute("aria-label") ?? "").split(": ").pop()));
 
+/** f at the Greville abscissae of the piece-wise example, for these control values: where its dots stand. */
+const graphAt = (values: readonly number[]) => {
+  const s = piecewise(values);
+  return greville(s.knots, s.degree).map((t) => evaluate(s, t)[0]!);
+};
+
 describe("Piece-wise Polynomials", () => {
-  it("shows the breakpoints, then one polynomial on each interval, each in its own colour", async () => {
-    const { page, errors } = await open(url("Piece-wise Polynomials", "/1"));
+  it("shows the data, then one polynomial on each interval, named, then dots to drag; never a polygon", async () => {
+    const { page, errors } = await open(url("Piece-wise Polynomials"));
+    // Step 0: the breakpoints of the example on the axis, named, and what they are.
     expect(await on(page, ".break-label").allTextContents()).toEqual(["α₁", "α₂", "α₃", "α₄"]);
     expect(await on(page, ".break-label").first().isVisible()).toBe(true);
+    expect(await on(page, ".caption").first().innerText()).toBe("Here D = 3 and k = 4: α = (0, 1, 2, 3).");
     expect(await on(page, "path.piece").first().isVisible()).toBe(false);
-    expect(await on(page, "circle.handle").first().isVisible()).toBe(false);
+    expect(await on(page, "text.piece-tag").count()).toBe(0);
+    // No control polygon on this page, at any step: the lecture introduces it later.
+    const polygon = () => on(page, "polyline.polygon").evaluateAll((ls) => ls.map((l) => l.getAttribute("points")));
+    expect(await polygon()).toEqual([""]);
     await page.keyboard.press("ArrowRight");
-    await expect.poll(() => on(page, "circle.handle").first().isVisible()).toBe(true);
+    await expect.poll(() => on(page, "path.piece").first().isVisible()).toBe(true);
     expect(await on(page, "path.piece").count()).toBe(3);
     const strokes = await on(page, "path.piece").evaluateAll((ps) => ps.map((p) => p.getAttribute("stroke")));
     expect(new Set(strokes).size).toBe(3);
-    expect(await on(page, ".caption").innerText()).toBe(
-      "Here D = 3 and k = 4: α = (0, 1, 2, 3), so 3 cubics p₁, …, p₃, each in its own colour. " +
-        "Drag the control values to change f.",
-    );
+    expect(await on(page, "text.piece-tag").allTextContents()).toEqual(["p₁", "p₂", "p₃"]);
+    expect(await on(page, ".caption").nth(1).innerText()).toBe("So 3 cubics p₁, …, p₃, each in its own colour.");
+    expect(await on(page, "circle.handle").first().isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, "circle.handle").first().isVisible()).toBe(true);
+    // The dots stand on the graph, at the abscissae of the lecture's example.
+    expect(await handleValues(page)).toEqual(graphAt(PIECEWISE_VALUES).map((y) => y.toFixed(2)));
+    expect(await polygon()).toEqual([""]);
     expect(errors).toEqual([]);
   });
 
-  it("keeps a dragged value in its link, opens that link to the same picture, and resets", async () => {
+  it("moves the graph under a dragged dot, keeps the values in its link, opens it alike, and resets", async () => {
     const { page, errors } = await open(url("Piece-wise Polynomials", "/2"));
+    const before = graphAt(PIECEWISE_VALUES);
+    const y = () =>
+      on(page, "circle.handle")
+        .nth(3)
+        .evaluate((c) => c.getBoundingClientRect().y);
+    const from = await y();
     await drag(page, "circle.handle", 3, 0, 40);
     await expect.poll(() => page.url()).toMatch(/\?v=/);
     const v = listIn(page, "v");
     expect(v).toHaveLength(PIECEWISE_VALUES.length);
+    // Only the dragged dot's control value changed, so that f followed the pointer there.
     v.forEach((x, i) =>
       i === 3 ? expect(x).toBeLessThan(PIECEWISE_VALUES[3]! - 0.1) : expect(x).toBe(PIECEWISE_VALUES[i]),
     );
-    expect((await handleValues(page))[3]).toBe(v[3]!.toFixed(2));
+    expect(await y()).toBeCloseTo(from + 40, 0);
+    const after = graphAt(v);
+    expect(after[3]).toBeLessThan(before[3]! - 0.1);
+    expect(await handleValues(page)).toEqual(after.map((x) => x.toFixed(2)));
     const linked = await open(page.url());
     expect(await visibleMarkup(linked.page)).toBe(await visibleMarkup(page));
     await on(page, ".slide-reset").click();
     await expect.poll(() => page.url()).toMatch(/#\/4\/2$/);
-    expect(await handleValues(page)).toEqual(PIECEWISE_VALUES.map((x) => x.toFixed(2)));
+    expect(await handleValues(page)).toEqual(before.map((x) => x.toFixed(2)));
     expect(await on(page, ".slide-reset").isDisabled()).toBe(true);
     expect(errors).toEqual([]);
     expect(linked.errors).toEqual([]);
@@ -100,7 +125,7 @@ describe("Piece-wise Polynomials", () => {
         'The control values in this link ("1,1,1,1,1,1,9") must hold numbers between -0.5 and 3.5; 9 is not. ' +
           "The slide shows the lecture's example instead.",
       );
-    expect(await handleValues(page)).toEqual(PIECEWISE_VALUES.map((x) => x.toFixed(2)));
+    expect(await handleValues(page)).toEqual(graphAt(PIECEWISE_VALUES).map((x) => x.toFixed(2)));
     await expect.poll(() => page.url()).toMatch(/#\/4\/2$/);
   });
 });
@@ -147,10 +172,23 @@ describe("Piece-wise Polynomials: the picture", () => {
     );
   });
 
+  it("names each derivative panel over its axis and the α's and t once, on f's panel; dots on f's graph", async () => {
+    const { page } = await open(url(title, "/4"));
+    expect(await on(page, "text.axis-name").allTextContents()).toEqual(["f′", "f″"]);
+    const named = (await on(page, ".break-label").allTextContents()).filter((t) => t !== "");
+    expect(named).toEqual(["α₁", "α₂", "α₃", "α₄"]);
+    const ticks = await on(page, "svg.figure").evaluateAll((svgs) =>
+      svgs.map((s) => s.querySelectorAll(".tick-x").length),
+    );
+    expect(ticks).toEqual([7, 0, 0]);
+    expect(await handleValues(page)).toEqual(graphAt(PIECEWISE_VALUES).map((x) => x.toFixed(2)));
+    expect(await on(page, "polyline.polygon").first().getAttribute("points")).toBe("");
+  });
+
   it("opens the control values of a link, and refuses a link with too few of them", async () => {
     const edited = [0.6, 2.6, 2, 2.8, 0.4, 1.6, 2.4];
     const { page } = await open(url(title, `/4?v=${edited.join(",")}`));
-    expect(await handleValues(page)).toEqual(edited.map((x) => x.toFixed(2)));
+    expect(await handleValues(page)).toEqual(graphAt(edited).map((x) => x.toFixed(2)));
     expect(await rows(page)).toEqual(pictureRows(edited));
     expect(pictureRows(edited)[2]).not.toBe(pictureRows(PIECEWISE_VALUES)[2]);
     const bad = await open(url(title, "/4?v=1,2"));
@@ -225,6 +263,24 @@ describe("Defect", () => {
     // The figure spans y from -1.5 to 3.5: one press is 0.05.
     await expect.poll(() => page.url()).toMatch(/#\/6\/4\?free=-1.55,1.2,-1$/);
     expect(await cells(page)).toEqual(table(1, [-1.55, 1.2, -1]));
+  });
+
+  it("says first what the figure shows, names p₁, α₂ and p₂ over it, and then asks the question", async () => {
+    const { page, errors } = await open(url(title));
+    const setting = on(page, ".column-text p", { hasText: "Two pieces" });
+    expect(await readText(setting)).toBe("Two pieces p_1 and p_2 of a piece-wise polynomial meet at \\alpha_2.");
+    expect(await setting.isVisible()).toBe(true);
+    expect(
+      await on(
+        page,
+        ".column-figure svg.figure text.piece-tag, .column-figure svg.figure text.break-label",
+      ).allTextContents(),
+    ).toEqual(["p₁", "α₂", "p₂"]);
+    expect(await on(page, "path.piece").count()).toBe(2);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => setting.isVisible()).toBe(false);
+    expect(await readText(on(page, ".column-text p.current"))).toMatch(/^Question: what is the maximum k/);
+    expect(errors).toEqual([]);
   });
 
   it("shows p₁ = p₂ for the answer", async () => {
@@ -305,6 +361,12 @@ describe("Free Dimensions", () => {
     expect(await on(page, ".count-sum").isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => on(page, ".count-sum").isVisible()).toBe(true);
+  });
+
+  it("writes each equation of the sum on one line", async () => {
+    const { page } = await open(url(title, "/3"));
+    const lines = await on(page, ".count-sum .equation").evaluateAll((es) => es.map((e) => e.getClientRects().length));
+    expect(lines).toEqual([1, 1]);
   });
 
   it("takes the lecture's examples, and the deck's Reset brings B back", async () => {

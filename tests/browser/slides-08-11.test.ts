@@ -14,7 +14,7 @@ import {
   type Relation,
   type Spline,
 } from "../../src/kernel/index.js";
-import { agreement, B, O, O_VALUES, SMALL, SMALL_VALUES } from "../../src/lecture/index.js";
+import { agreement, B, D_AS_PRINTED, O, O_VALUES, SMALL, SMALL_VALUES } from "../../src/lecture/index.js";
 import { drag, on, onScreen, readText, SHOTS, SLIDE, url, useBrowser } from "./harness.js";
 
 const KV = SLIDE["Knot Vector"];
@@ -120,14 +120,39 @@ describe("Knot Vector", () => {
     const { page } = await open(url("Knot Vector", "/4"));
     await on(page, ".knot-example", { hasText: "D (as printed)" }).click();
     await expect.poll(() => on(page, ".knot-message").innerText()).toMatch(/^The last knot \(4\) occurs twice/);
-    expect(await on(page, ".examples-table").innerText()).toMatch(
-      /D\s+\[0,0,0,1,2,2,3,4,4\]\s+9\s+The last knot \(4\) occurs twice/,
+    expect(await on(page, ".examples-table").innerText()).toMatch(/D\s+\[0,0,0,1,2,2,3,4,4\]\s+9\s+not a knot vector/);
+    // The correction under the table gives the checker's reason, in the lecture's terms.
+    const why = checkKnots(D_AS_PRINTED.knots, D_AS_PRINTED.degree)[0]!.message;
+    expect(await on(page, ".correction").innerText()).toBe(
+      "Correction: the lecture prints D as “degree 3 and length 10”. It has 9 entries, and " +
+        `${why.charAt(0).toLowerCase()}${why.slice(1)} It breaks the second rule.`,
     );
+    await on(page, ".knot-example", { hasText: /^B$/ }).click();
+    await expect.poll(() => figureLabel(page)).toBe(axisLabel(B.knots, B.degree));
+    // The example on the axis is the marked row of the table.
+    expect(await on(page, ".examples-table tr.shown").innerText()).toMatch(/^B\s+\[0,0,0,1,2,2,4,4,4\]\s+9/);
+    await on(page, ".knot-text").fill("0 0 0 3 4 4 4");
+    await expect.poll(() => on(page, ".examples-table tr.shown").count()).toBe(0);
+  });
+
+  it("reads the knot vector on the axis in words, and gives that place to the lecture's table at the end", async () => {
+    const { page, errors } = await open(url("Knot Vector", "/3"));
     await on(page, ".knot-example", { hasText: /^B$/ }).click();
     await expect
       .poll(() => readText(on(page, ".meaning dd").nth(3)))
       .toBe("1: defect 1, so C^{2}; 2: defect 2, so C^{1}");
-    expect(await figureLabel(page)).toBe(axisLabel(B.knots, B.degree));
+    expect(await on(page, ".examples-table").isVisible()).toBe(false);
+    await press(page, "ArrowRight");
+    await expect.poll(() => on(page, ".examples-table").isVisible()).toBe(true);
+    expect(await on(page, ".meaning").isVisible()).toBe(false);
+    expect(await on(page, ".examples-table tbody tr").count()).toBe(5);
+    // The table and the correction fit above the step controls.
+    const table = (await on(page, ".correction").boundingBox())!;
+    const controls = (await on(page, ".step-controls").boundingBox())!;
+    expect(table.y + table.height).toBeLessThanOrEqual(controls.y);
+    await press(page, "ArrowLeft");
+    await expect.poll(() => on(page, ".meaning").isVisible()).toBe(true);
+    expect(errors).toEqual([]);
   });
 
   it("refuses a knot vector in a link with a message, and shows the lecture's own", async () => {
@@ -153,7 +178,7 @@ describe("Interpretation: A Small Example", () => {
       `${n(lhs(value, a))} = ${n(lhs(value, b))}.`
     );
   }
-  const live = (page: Page) => readText(on(page, ".caption").first());
+  const live = (page: Page) => readText(on(page, ".caption.live"));
 
   it("typesets the two relations and shows a dragged member of V meeting both", async () => {
     const { page, errors } = await open(url("Interpretation: A Small Example", "/4"));
@@ -182,6 +207,39 @@ describe("Interpretation: A Small Example", () => {
     // Both relations read the same number on each side.
     for (const [, l, r] of (await live(page)).matchAll(/reads (-?\d+\.\d+) = (-?\d+\.\d+)/g)) expect(l).toBe(r);
     expect(errors).toEqual([]);
+  });
+
+  it("gives nothing away before its step: the relations, then the count, each at its own step", async () => {
+    const { page, errors } = await open(url("Interpretation: A Small Example", "/1"));
+    const s: Spline = { degree: SMALL.degree, knots: SMALL.knots, points: SMALL_VALUES.map((v) => [v]) };
+    const [a, b] = polynomialPieces(s).map((p) => p.coefficients.map((c) => fixed(c[0]!, 3))) as [string[], string[]];
+    const figureCaption = () => readText(on(page, ".column-figure .caption:not(.live)"));
+    // Six unknowns: the coefficients, and no relation yet.
+    expect(await live(page)).toBe(`Now a = (${a.join(", ")}) and b = (${b.join(", ")}).`);
+    expect(await figureCaption()).toBe("A member of V: drag its control values up and down.");
+    // Relation (i): the slopes, read with the coefficients; not yet the values.
+    await press(page, "ArrowRight");
+    await expect.poll(() => live(page)).toMatch(/a_1 \+ 2a_2 = b_1 \+ 2b_2 reads (\S+) = \1\.$/);
+    expect(await live(page)).not.toMatch(/a_0/);
+    // Relation (ii): both; the count only at the last step.
+    await press(page, "ArrowRight");
+    await expect.poll(() => live(page)).toBe(caption(SMALL_VALUES));
+    expect(await figureCaption()).not.toMatch(/\d/);
+    await press(page, "ArrowRight");
+    await expect.poll(() => figureCaption()).toMatch(/^A member of V: drag its 4 free parameters/);
+    expect(errors).toEqual([]);
+  });
+
+  it("names the two pieces p₁ and p₂ on the figure, as the text writes them", async () => {
+    const { page } = await open(url("Interpretation: A Small Example", "/0"));
+    expect(await on(page, "text.piece-name").allTextContents()).toEqual(["p₁", "p₂"]);
+    // Each name stands over its own piece: p₁ over [0, 1], p₂ over [1, 2].
+    const [x1, x2] = await on(page, "text.piece-name").evaluateAll((els) =>
+      els.map((e) => e.getBoundingClientRect().x + e.getBoundingClientRect().width / 2),
+    );
+    const axis = (await on(page, ".column-figure .axis-x").boundingBox())!;
+    expect(x1!).toBeLessThan(axis.x + axis.width / 2);
+    expect(x2!).toBeGreaterThan(axis.x + axis.width / 2);
   });
 
   it("opens the control values of a link, and refuses one out of range, keeping the lecture's", async () => {
@@ -277,6 +335,17 @@ describe("Pictorially, a larger example", () => {
     expect(errors).toEqual([]);
   });
 
+  it("draws the first graph as a band that the graph after each insertion stays inside", async () => {
+    const { page, errors } = await open(url(title, "/2"));
+    const band = on(page, "path.ghost-graph");
+    // The band and the graph are the same curve: every point of the graph lies within the band's box.
+    const [b, g] = await Promise.all([band.boundingBox(), on(page, "path.piece").first().boundingBox()]);
+    expect(b!.x).toBeLessThanOrEqual(g!.x + 0.5);
+    expect(b!.y).toBeLessThanOrEqual(g!.y + 0.5);
+    expect(await band.getAttribute("d")).toBe(await on(page, "mask path.ghost-inside").getAttribute("d"));
+    expect(errors).toEqual([]);
+  });
+
   it("inserts a knot typed as a fraction, and refuses one the kernel cannot insert beside the field", async () => {
     const { page, errors } = await open(url(title, "/0"));
     const field = page.getByLabel("insert the knot");
@@ -321,6 +390,16 @@ describe("Pictorially, a larger example", () => {
     const twelve = [0.25, 0.5, 0.75, 1, 1.25, 1.5, 1.75, 2.25, 2.5, 2.75, 3, 3.25];
     const { page } = await open(url(title, `/3?ins=${twelve.join(",")}`));
     expect(await rows(page)).toEqual(expected(twelve, ["O"]));
+    // Thirteen rows scroll inside their box, the latest in view, and the text stays above the step controls.
+    const box = (await on(page, ".insert-table-box").boundingBox())!;
+    const latest = (await on(page, ".insert-table tbody tr").last().boundingBox())!;
+    expect(latest.y).toBeGreaterThanOrEqual(box.y - 1);
+    expect(latest.y + latest.height).toBeLessThanOrEqual(box.y + box.height + 1);
+    const controls = (await on(page, ".step-controls").boundingBox())!;
+    const lastText = (await on(page, ".column-text p").last().boundingBox())!;
+    expect(lastText.y + lastText.height).toBeLessThanOrEqual(controls.y);
+    // The reader's chain stands where the introduction, which asked for it, was.
+    expect(await on(page, ".column-text > p").first().isVisible()).toBe(false);
     await clickAxisAt(page, 3.5);
     await expect
       .poll(() => on(page, ".knot-message").innerText())
@@ -348,8 +427,10 @@ describe("Interpretation: More Examples", () => {
       "the space of all piece-wise polynomial functions of degree 3 on [0, 4] with (i) defect 1 at 1 " +
         "and (ii) defect 2 at 2",
     );
-    expect(await on(page, ".count-sum").innerText()).toBe(
-      "V(O) ⊂ V(A) ⊂ V(B): A is O with the knot 2 added, B is A with 1 added, and the dimensions grow 5, 6, 7.",
+    expect(await on(page, ".count-sum annotation").textContent()).toBe("V(O) \\subset V(A) \\subset V(B)");
+    expect(await on(page, ".chain").innerText()).toBe(
+      "A is O with the knot 2 added, B is A with 1 added: adding knots only adds freedom, each space lies " +
+        "inside the next, and the dimensions grow 5, 6, 7.",
     );
     await on(page, ".knot-degree").fill("3");
     await on(page, ".knot-text").fill("0 0 0 1 1 1");
@@ -365,15 +446,27 @@ describe("Interpretation: More Examples", () => {
     expect(errors).toEqual([]);
   });
 
-  it("shows one space per step, then the chain O ⊂ A ⊂ B", async () => {
-    const { page } = await open(url(title, "/2"));
-    const visible = async () =>
-      Promise.all((await on(page, ".more-examples tbody tr").all()).map((row) => row.isVisible()));
-    expect(await visible()).toEqual([true, true, false, false]);
-    expect(await on(page, ".count-sum").isVisible()).toBe(false);
+  it("shows the four knot vectors from the start, one space per step, then the chain O ⊂ A ⊂ B", async () => {
+    const { page } = await open(url(title, "/0"));
+    const cells = (n: number) => on(page, `.more-examples tbody td:nth-child(${n})`);
+    const visible = async (n: number) => Promise.all((await cells(n).all()).map((c) => c.isVisible()));
+    // Step 0 is not an empty frame: the knot vectors are there, what they are is not yet.
+    expect(await cells(2).allInnerTexts()).toEqual(["[000111]", "[0002444]", "[00022444]", "[000122444]"]);
+    expect(await visible(3)).toEqual([false, false, false, false]);
+    await stepTo(page, 2);
+    await expect.poll(() => visible(3)).toEqual([true, true, false, false]);
+    expect(await visible(4)).toEqual([true, true, false, false]);
+    expect(await on(page, ".chain").isVisible()).toBe(false);
     await stepTo(page, 5);
-    await expect.poll(() => on(page, ".count-sum").isVisible()).toBe(true);
-    expect(await visible()).toEqual([true, true, true, true]);
+    await expect.poll(() => on(page, ".chain").isVisible()).toBe(true);
+    expect(await visible(3)).toEqual([true, true, true, true]);
+    expect(await on(page, ".chain-row text.added").allTextContents()).toEqual(["+2", "+1"]);
+    // The chain and the reader's own vector fit above the step controls.
+    const controls = (await on(page, ".step-controls").boundingBox())!;
+    for (const what of [".column-text svg.figure", ".your-answer"]) {
+      const box = (await on(page, what).boundingBox())!;
+      expect(box.y + box.height, what).toBeLessThanOrEqual(controls.y);
+    }
   });
 
   it("opens the knot vector of a link, and refuses a broken one, keeping the slide's own", async () => {

@@ -27,14 +27,13 @@ describe("Greville Abscissa", () => {
     await expect.poll(() => on(page, "path.basis").count()).toBe(5);
     const xi = greville(bezierKnots(4), 4);
     expect(xi).toEqual([0, 1 / 4, 1 / 2, 3 / 4, 1]);
-    expect(await on(page, ".caption").first().innerText()).toBe(
-      "The Greville abscissae of the Bézier knot vector [0,0,0,0,1,1,1,1] are " +
-        `{${xi.map(formatFraction).join(", ")}}: exactly i/n. ` +
-        "Each Bernstein polynomial B₀…B₄ peaks at its own ξᵢ.",
+    expect(await readText(on(page, ".caption"))).toBe(
+      "Each control value p_0, \\ldots, p_4 stands over its own \\xi_i; the curve follows their polygon.",
     );
-    expect(await on(page, ".xi-mark text").allTextContents()).toEqual(
-      xi.map((v, i) => `ξ${sub(i)}=${formatFraction(v)}`),
-    );
+    // The ξᵢ under the ticks, which are at the points i/n themselves, in both plots.
+    expect(await on(page, ".xi-mark text").allTextContents()).toEqual(xi.map((_v, i) => `ξ${sub(i)}`));
+    expect(await on(page, "text.tick-x").allTextContents()).toEqual([...xi, ...xi].map(formatFraction));
+    expect(await on(page, ".layer-polygon .point-label").allTextContents()).toEqual(xi.map((_v, i) => `p${sub(i)}`));
     expect(await on(page, ".t-slider output").innerText()).toBe("4");
     await expect.poll(() => page.url()).toMatch(/#\/12\/3\?n=4$/);
     expect(errors).toEqual([]);
@@ -44,7 +43,7 @@ describe("Greville Abscissa", () => {
   it("opens the degree of a link, the basis from its step on, and refuses a degree it cannot show", async () => {
     const { page, errors } = await open(url("Greville Abscissa", "/1?n=5"));
     expect(await on(page, ".t-slider output").innerText()).toBe("5");
-    expect(await on(page, ".xi-mark").count()).toBe(6);
+    expect(await on(page, ".xi-mark text").count()).toBe(6);
     expect(await on(page, "path.basis").first().isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => on(page, "path.basis").first().isVisible()).toBe(true);
@@ -67,10 +66,69 @@ describe("Greville Abscissa", () => {
     expect(await on(bad.page, "path.basis").count()).toBe(4);
     await bad.page.context().close();
   });
+
+  it("starts from the function alone, and keeps each step's answer for that step", async () => {
+    const { page, errors } = await open(url("Greville Abscissa", "/0"));
+    const xi = greville(bezierKnots(3), 3);
+    // Step 0: the Bézier function is drawn; no ξᵢ, no basis, no polygon, and the caption names no ξᵢ.
+    expect(await on(page, "path.piece").first().isVisible()).toBe(true);
+    expect(await on(page, ".xi-mark").count()).toBe(0);
+    expect(await on(page, "path.basis").first().isVisible()).toBe(false);
+    expect(await on(page, "polyline.polygon").isVisible()).toBe(false);
+    const caption = on(page, ".caption");
+    expect(await readText(caption)).toBe(
+      "A Bézier function f of degree 3 on [0, 1]; its knot vector is [0,0,0,1,1,1].",
+    );
+    // Yet the ticks are already in thirds, where the points will be.
+    expect(await on(page, "text.tick-x").allTextContents()).toEqual([...xi, ...xi].map(formatFraction));
+    await page.keyboard.press("ArrowRight");
+    await expect
+      .poll(() => readText(caption))
+      .toBe(
+        "The special points of degree 3: \\xi_i = i/3, that is 0, 1/3, 2/3, 1. " +
+          "They are not the knots: the knots are only 0 and 1.",
+      );
+    expect(await on(page, ".xi-mark text").allTextContents()).toEqual(["ξ₀", "ξ₁", "ξ₂", "ξ₃"]);
+    expect(await on(page, ".basis-name text").first().isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, "path.basis").first().isVisible()).toBe(true);
+    expect(await readText(caption)).toBe("Each Bernstein polynomial B_0^3, \\ldots, B_3^3 peaks at its own \\xi_i.");
+    expect(await on(page, ".basis-name text").allTextContents()).toEqual(["B₀³", "B₁³", "B₂³", "B₃³"]);
+    expect(await on(page, ".layer-polygon .point-label").first().isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    // "A control point per ξᵢ": the points, named, and their polygon, each point over its ξᵢ.
+    await expect.poll(() => on(page, "polyline.polygon").isVisible()).toBe(true);
+    const labels = on(page, ".layer-polygon .point-label");
+    expect(await labels.allTextContents()).toEqual(["p₀", "p₁", "p₂", "p₃"]);
+    for (let i = 0; i < 4; i++) expect(await labels.nth(i).isVisible()).toBe(true);
+    const over = await on(page, "svg.figure")
+      .first()
+      .evaluate((svg) => {
+        const cx = [...svg.querySelectorAll("circle.handle")].map((c) => Number(c.getAttribute("cx")));
+        const ticks = [...svg.querySelectorAll("text.tick-x")].map((t) => Number(t.getAttribute("x")));
+        return { cx, ticks };
+      });
+    expect(over.cx).toEqual(over.ticks);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
 });
 
 describe("Re-Cap", () => {
   const name = (i: number, p: readonly number[]) => `p${i} at (${p[0]!.toFixed(2)}, ${p[1]!.toFixed(2)})`;
+
+  it("names the control points and the basis functions on the figures, the ticks at i/3", async () => {
+    const { page, errors } = await open(url("Re-Cap"));
+    expect(await on(page, ".point-labels text").allTextContents()).toEqual(["p₀", "p₁", "p₂", "p₃"]);
+    expect(await on(page, ".basis-name text").allTextContents()).toEqual(["B₀³", "B₁³", "B₂³", "B₃³"]);
+    expect(await on(page, "text.tick-x").allTextContents()).toEqual(["0", "1/3", "2/3", "1"]);
+    // A name follows its point when it is dragged.
+    const before = await on(page, ".point-labels text").nth(1).getAttribute("x");
+    await drag(page, "circle.handle", 1, 40, 0);
+    await expect.poll(() => on(page, ".point-labels text").nth(1).getAttribute("x")).not.toBe(before);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
 
   it("shows which control point belongs to a basis function pointed at", async () => {
     const { page, errors } = await open(url("Re-Cap"));
@@ -134,6 +192,31 @@ describe("Re-Cap", () => {
 });
 
 describe("The de Casteljau procedure", () => {
+  it("names the control points, and f(t) once the last level has it, off the curve and the levels", async () => {
+    const { page, errors } = await open(url("The de Casteljau procedure", "/2"));
+    expect(await on(page, ".point-labels text").allTextContents()).toEqual(["p₀", "p₁", "p₂", "p₃"]);
+    expect(await on(page, ".value-name text").count()).toBe(0);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, ".value-name text").allTextContents()).toEqual(["f(2/5)"]);
+    // The name's box holds no sample of the curve.
+    const onCurve = await on(page, "svg.figure").evaluate((svg) => {
+      const box = svg.querySelector(".value-name text")!.getBoundingClientRect();
+      const path = svg.querySelector<SVGPathElement>("path.curve")!;
+      const m = path.getScreenCTM()!;
+      const length = path.getTotalLength();
+      for (let k = 0; k <= 200; k++) {
+        const p = path.getPointAtLength((length * k) / 200).matrixTransform(m);
+        if (p.x >= box.left && p.x <= box.right && p.y >= box.top && p.y <= box.bottom) return true;
+      }
+      return false;
+    });
+    expect(onCurve).toBe(false);
+    await on(page, ".t-slider input").fill("0.85");
+    await expect.poll(() => on(page, ".value-name text").allTextContents()).toEqual(["f(17/20)"]);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   /** What the slide says at each level, from the kernel's construction. */
   const status = (t: number, points: readonly Point[], level: number) => {
     const dc = deCasteljau(points, t);
@@ -200,6 +283,26 @@ describe("The General Case", () => {
   const labels = (knots: readonly number[], degree: number) =>
     greville(knots, degree).map((v, i) => `ξ${sub(i + 1)}=${formatFraction(v)}`);
 
+  it("writes the ξᵢ under the line in rows that do not overlap, and the correction under the figure", async () => {
+    const { page, errors } = await open(url("The General Case", "/3?knots=0,0,0,1,2,2,4,4,4&degree=3"));
+    const b = [0, 0, 0, 1, 2, 2, 4, 4, 4];
+    await expect.poll(() => on(page, ".xi-label").allTextContents()).toEqual(labels(b, 3));
+    const boxes = await on(page, ".xi-label, text.tick").evaluateAll((ts) =>
+      ts.map((t) => {
+        const r = t.getBoundingClientRect();
+        return { l: r.left, r: r.right, t: r.top, b: r.bottom };
+      }),
+    );
+    for (const [i, p] of boxes.entries())
+      for (const q of boxes.slice(i + 1))
+        expect(p.r <= q.l || q.r <= p.l || p.b <= q.t || q.b <= p.t, JSON.stringify([p, q])).toBe(true);
+    const correction = on(page, ".correction");
+    expect(await correction.isVisible()).toBe(true);
+    expect(await correction.evaluate((c) => c.closest(".column-figure") !== null)).toBe(true);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it("drops each average of D knots onto the line, and reads a typed knot vector", async () => {
     const { page, errors } = await open(url("The General Case", "/3"));
     expect(await on(page, "g.window").count()).toBe(5);
@@ -258,6 +361,31 @@ describe("The Control Polygon", () => {
     `${values.map((v) => v.toFixed(2)).join(", ")} over them, and the curve they control.`;
   const functionFigure = (page: Page) => on(page, ".column-figure svg.figure").first();
   const planeFigure = (page: Page) => on(page, ".column-figure svg.figure").nth(1);
+
+  it("starts with the knots of O on the line, then Gr(O), then the named points", async () => {
+    const { page, errors } = await open(url("The Control Polygon", "/0"));
+    // Step 0: a dot for each knot of O (0 and 4 three times, 2 once), the ticks at the knots.
+    expect(await on(page, "circle.knot-dot").count()).toBe(O.knots.length);
+    expect(await on(page, "text.tick-x").allTextContents()).toEqual(["0", "2", "4"]);
+    expect(await on(page, ".xi-mark").count()).toBe(0);
+    expect(await on(page, "circle.handle").first().isVisible()).toBe(false);
+    const caption = on(page, ".caption");
+    expect(await readText(caption)).toBe("The knots of \\beta = O = [0,0,0,2,4,4,4] on the real line, a dot for each.");
+    await page.keyboard.press("ArrowRight");
+    await expect
+      .poll(() => readText(caption))
+      .toBe(
+        `Gr(O) = \\{${xi.map(fractionTex).join(", ")}\\}, averages of 3 consecutive knots: 2/3 and 10/3 are no knots.`,
+      );
+    expect(await on(page, ".xi-mark text").allTextContents()).toEqual(
+      xi.map((v, i) => `ξ${sub(i + 1)}=${formatFraction(v)}`),
+    );
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, "circle.handle").first().isVisible()).toBe(true);
+    expect(await on(page, ".point-labels text:visible").allTextContents()).toEqual(["p₁", "p₂", "p₃", "p₄", "p₅"]);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
 
   it("drags control values over Gr, and the same points as a plane curve", async () => {
     const { page, errors } = await open(url("The Control Polygon", "/3"));

@@ -9,10 +9,11 @@ import {
   evaluate,
   evaluateByInsertion,
   evaluateMany,
+  insertKnot,
   support,
   type Spline,
 } from "../../src/kernel/index.js";
-import { agreement, B, B_VALUES, bezierSpline, SMALL } from "../../src/lecture/index.js";
+import { agreement, B, B_VALUES, bezierSpline, O, O_VALUES, SMALL } from "../../src/lecture/index.js";
 import { drag, on, SHOTS, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
@@ -38,19 +39,30 @@ const SUB = "₀₁₂₃₄₅₆₇₈₉";
 const sub = (n: number) => [...String(n)].map((d) => SUB[Number(d)]).join("");
 
 describe("Knot insertion", () => {
+  const base: Spline = { degree: O.degree, knots: O.knots, points: O_VALUES.map((v) => [v]) };
+  const texts = (page: Page, selector: string) => on(page, selector).allTextContents();
+  /** The labels of the abscissae under the knot axis: "ξ₂=2/3", "η₃=4/3", as the kernel computes them. */
+  const rows = (gr: readonly number[], name: string) => gr.map((x, i) => `${name}${sub(i + 1)}=${formatFraction(x)}`);
+
   it("writes each η of Gr(A) as a convex combination of two ξ, as the lecture does for 2 into O", async () => {
     const { page, errors } = await open(url("The Knot Insertion", "/3"));
     const formulas = await on(page, ".formulas annotation").allTextContents();
+    expect(formulas).toContain("A = [0,0,0,2,2,4,4,4]");
     expect(formulas).toContain("\\eta_3 = \\tfrac{4}{3} = \\tfrac{1}{2} \\cdot \\tfrac{2}{3} + \\tfrac{1}{2} \\cdot 2");
     expect(formulas).toContain(
       "\\eta_4 = \\tfrac{8}{3} = \\tfrac{1}{2} \\cdot 2 + \\tfrac{1}{2} \\cdot \\tfrac{10}{3}",
     );
     expect(formulas).toContain("q_3 = \\tfrac{1}{2}\\, p_2 + \\tfrac{1}{2}\\, p_3");
-    // Insert elsewhere by clicking the axis; the end of the domain is refused in words.
+    // Insert elsewhere by clicking the axis: the new knot vector and its abscissae; the end of the
+    // domain is refused in words.
     const box = (await on(page, ".knot-axis-hit").boundingBox())!;
     await page.mouse.click(box.x + box.width * 0.25, box.y + box.height / 2);
-    expect(await on(page, ".formulas annotation").first().textContent()).toMatch(/^Gr\(O\)/);
-    expect(await on(page, ".formulas p").first().innerText()).toMatch(/^Inserting 1:/);
+    await expect.poll(() => on(page, ".formulas annotation").allTextContents()).toContain("A = [0,0,0,1,2,4,4,4]");
+    // 1/3 is close to 0: the row of Gr(A) gives the names only, in order along the axis.
+    expect(insertKnot(base, 1).grevilleAfter).toEqual([0, 1 / 3, 1, 7 / 3, 10 / 3, 4]);
+    expect(await texts(page, "text.eta")).toEqual(["η₁", "η₂", "η₃", "η₄", "η₅", "η₆"]);
+    const xs = await on(page, "text.eta").evaluateAll((els) => els.map((e) => Number(e.getAttribute("x"))));
+    expect(xs).toEqual([...xs].sort((a, b) => a - b));
     await page.mouse.click(box.x + box.width - 1, box.y + box.height / 2);
     expect(await on(page, ".knot-message").innerText()).toBe(
       "4 is an end of the domain and occurs 3 times, the most a degree-3 knot vector allows; " +
@@ -64,6 +76,30 @@ describe("Knot insertion", () => {
       await p.context().close();
     });
     expect(errors).toEqual([]);
+  });
+
+  it("names p₁ to p₅, then q₃ and q₄ on the edges, then Q's six; Gr(A) under Gr(O) on the axis", async () => {
+    const { page, errors } = await open(url("The Knot Insertion", "/0"));
+    const ins = insertKnot(base, 2);
+    // Step 0: P named, the abscissae of O under the axis, those of A not yet.
+    expect(await texts(page, ".point-label")).toEqual(["p₁", "p₂", "p₃", "p₄", "p₅"]);
+    expect(await texts(page, "text.xi")).toEqual(rows(ins.grevilleBefore, "ξ"));
+    expect(await texts(page, "text.eta")).toEqual([]);
+    expect(await on(page, ".formulas").innerText()).toMatch(/^Inserting 2 into/);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => texts(page, "text.eta")).toEqual(rows(ins.grevilleAfter, "η"));
+    // Steps 2 and 3: the combinations of the abscissae, then the same weights on the points, named on the figure.
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, ".insertion-grid annotation").count()).toBe(2);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, ".insertion-grid annotation").count()).toBe(4);
+    expect((await texts(page, ".weight-label")).filter((t) => t !== "")).toEqual(["q₃", "q₄"]);
+    expect(await texts(page, ".point-label")).toEqual(["p₁", "p₂", "p₃", "p₄", "p₅"]);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => texts(page, ".point-label")).toEqual(["q₁", "q₂", "q₃", "q₄", "q₅", "q₆"]);
+    expect(await on(page, "g.q").count()).toBe(0);
+    expect(errors).toEqual([]);
+    await page.context().close();
   });
 });
 
@@ -94,10 +130,10 @@ describe("Pictorially", () => {
   it("shows q₃, then q₄, on the edges of the plane polygon, then the new polygon", async () => {
     const { page, errors } = await open(url("Pictorially", "/2"));
     const weights = async () => (await on(page, ".weight-label").allTextContents()).filter((t) => t !== "");
-    expect(await weights()).toEqual(["1/2·p2 + 1/2·p3"]);
+    expect(await weights()).toEqual(["q₃ = 1/2·p₂ + 1/2·p₃"]);
     expect(await on(page, ".new-polygon").isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");
-    await expect.poll(weights).toEqual(["1/2·p2 + 1/2·p3", "1/2·p3 + 1/2·p4"]);
+    await expect.poll(weights).toEqual(["q₃ = 1/2·p₂ + 1/2·p₃", "q₄ = 1/2·p₃ + 1/2·p₄"]);
     expect(await on(page, ".new-polygon").isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => on(page, ".new-polygon").isVisible()).toBe(true);
@@ -112,6 +148,22 @@ describe("Pictorially", () => {
     ]);
     expect(await on(page, "p", { hasText: "The other points of" }).isVisible()).toBe(true);
     await expectMidpoints(page);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("names the points of P, marks the knots of O with Gr(O), then Gr(A) under them once 2 is in", async () => {
+    const { page, errors } = await open(url("Pictorially", "/0"));
+    const texts = (selector: string) => on(page, selector).allTextContents();
+    const rows = (gr: readonly number[], name: string) => gr.map((x, i) => `${name}${sub(i + 1)}=${formatFraction(x)}`);
+    const ins = insertKnot({ degree: O.degree, knots: O.knots, points: O_VALUES.map((v) => [v]) }, 2);
+    expect(await texts(".point-label")).toEqual(["p₁", "p₂", "p₃", "p₄", "p₅"]);
+    expect(await on(page, ".knot-dot").count()).toBe(O.knots.length);
+    expect(await texts("text.xi")).toEqual(rows(ins.grevilleBefore, "ξ"));
+    expect(await texts("text.eta")).toEqual([]);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => texts("text.eta")).toEqual(rows(ins.grevilleAfter, "η"));
+    expect(await on(page, ".knot-dot").count()).toBe(O.knots.length + 1);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -157,7 +209,7 @@ describe("Pictorially", () => {
 
 describe("Evaluation, the deck's centrepiece", () => {
   const spline: Spline = { degree: B.degree, knots: B.knots, points: B_VALUES.map((v) => [v]) };
-  const why = (page: Page) => on(page, ".caption").first().innerText();
+  const why = (page: Page) => on(page, ".eval-why").innerText();
   const status = (page: Page) => on(page, ".eval-status").innerText();
   /** What the last step says, from the kernel: t is ξᵢ, and f(t) = qᵢ = evaluate(t). */
   const readOff = (t: number) => {
@@ -171,13 +223,31 @@ describe("Evaluation, the deck's centrepiece", () => {
 
   it("inserts t until its multiplicity is D, then reads f(t) off the polygon, equal to evaluate", async () => {
     const { page, errors } = await open(url("Evaluation", "/5"));
-    expect(await why(page)).toBe(
-      "t = 3 occurs nowhere in A = [0,0,0,1,2,2,4,4,4], " + "so it takes D − 0 = 3 insertions.",
-    );
+    expect(await why(page)).toBe("t = 3 occurs nowhere in B = [0,0,0,1,2,2,4,4,4], so it takes D − 0 = 3 insertions.");
     expect(await status(page)).toBe(readOff(3));
     // The three polygons before the last, fainter, and the value on the last one.
     expect(await on(page, ".history-polygon").count()).toBe(3);
     expect(await on(page, "circle.value").count()).toBe(1);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("says why its A is the lecture's B, names the ξᵢ when Gr(A) is computed, and qᵢ where t is read", async () => {
+    const { page, errors } = await open(url("Evaluation", "/0"));
+    // The algorithm's A is a knot vector that grows; it starts as B, and the slide says so.
+    const note = on(page, ".column-text .caption");
+    expect(await note.locator("annotation").allTextContents()).toEqual(["A", "B = [0,0,0,1,2,2,4,4,4]", "A"]);
+    expect(await note.textContent()).toMatch(/\(not the .*A.* of slide 8\) and gains a knot at each insertion\.$/);
+    const names = async () => (await on(page, ".greville-label").allTextContents()).filter((t) => t !== "");
+    expect(await names()).toEqual([]);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(names).toEqual(["ξ₁", "ξ₂", "ξ₃", "ξ₄", "ξ₅", "ξ₆", "ξ₇"]);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(names).toEqual([]);
+    for (let k = 0; k < 3; k++) await page.keyboard.press("ArrowRight");
+    const run = evaluateByInsertion(spline, 3);
+    await expect.poll(names).toEqual([`ξ${sub(run.index + 1)}`]);
+    expect(await on(page, ".point-label").allTextContents()).toEqual([`q${sub(run.index + 1)}`]);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -190,14 +260,14 @@ describe("Evaluation, the deck's centrepiece", () => {
     await expect.poll(() => marker.getAttribute("aria-valuetext")).toBe("t = 0");
     await expect.poll(() => page.url()).toMatch(/#\/19\/3\?t=0$/);
     expect(await why(page)).toBe(
-      "t = 0 occurs 3 times in A = [0,0,0,1,2,2,4,4,4], so it takes D − 3 = 0 insertions: " +
+      "t = 0 occurs 3 times in B = [0,0,0,1,2,2,4,4,4], so it takes D − 3 = 0 insertions: " +
         "t is already a Greville abscissa.",
     );
     expect(await status(page)).toBe("No second insertion: t already occurs 3 times, which is D.");
     await page.goto(url("Evaluation", "/3?t=2"));
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
-    expect(await why(page)).toBe("t = 2 occurs twice in A = [0,0,0,1,2,2,4,4,4], so it takes D − 2 = 1 insertion.");
+    expect(await why(page)).toBe("t = 2 occurs twice in B = [0,0,0,1,2,2,4,4,4], so it takes D − 2 = 1 insertion.");
     expect(await status(page)).toBe("No second insertion: t already occurs 3 times, which is D.");
     await page.screenshot({ path: `${SHOTS}/evaluation-t-2.png` });
     await page.context().close();
@@ -211,16 +281,19 @@ describe("Evaluation, the deck's centrepiece", () => {
     await expect
       .poll(() => toast(page))
       .toBe('The parameter t in this link ("9") must be a number from 0 to 4. The slide keeps what it showed.');
-    expect(await why(page)).toBe(
-      "t = 1/2 occurs nowhere in A = [0,0,0,1,2,2,4,4,4], so it takes D − 0 = 3 insertions.",
-    );
     await expect.poll(() => page.url()).toMatch(/#\/19\/1\?t=1\/2$/);
+    // Step 1 computes Gr(A) and does not yet count the insertions; step 2 does, for the t kept.
+    expect(await on(page, ".eval-why").isVisible()).toBe(false);
+    await page.keyboard.press("ArrowRight");
+    await expect
+      .poll(() => why(page))
+      .toBe("t = 1/2 occurs nowhere in B = [0,0,0,1,2,2,4,4,4], so it takes D − 0 = 3 insertions.");
     expect(errors).toEqual([]);
     await page.context().close();
   });
 });
 
-describe("The Bezier Case", () => {
+describe("The Bézier Case", () => {
   const compare = (page: Page) => on(page, ".caption").first().innerText();
   /** What the caption says after k insertions of t, from the kernel: insertion k against de Casteljau's level k. */
   function caption(points: readonly XY[], t: number, k: number): string {
@@ -238,7 +311,7 @@ describe("The Bezier Case", () => {
   }
 
   it("makes de Casteljau's points on the Bezier knot vector, level by level, as t moves", async () => {
-    const { page, errors } = await open(url("The Bezier Case", "/2"));
+    const { page, errors } = await open(url("The Bézier Case", "/2"));
     const points = await namedPoints(page, "control point");
     expect(points).toHaveLength(4);
     expect(await compare(page)).toBe(caption(points, 0.35, 2));
@@ -252,7 +325,7 @@ describe("The Bezier Case", () => {
   });
 
   it("follows a dragged point in both figures: the last insertion is the curve's point", async () => {
-    const { page } = await open(url("The Bezier Case", "/3"));
+    const { page } = await open(url("The Bézier Case", "/3"));
     const before = await namedPoints(page, "control point");
     await drag(page, '[aria-label^="control point 2 at"]', 0, 50, 40);
     await expect.poll(() => linked(page).get("p")).not.toBeNull();
@@ -271,7 +344,7 @@ describe("The Bezier Case", () => {
 
   it("opens t and the points of a link, and refuses a t outside [0, 1], keeping what it shows", async () => {
     const points = "0,0;2,4;6,4;8,0";
-    const { page, errors } = await open(url("The Bezier Case", `/3?t=1/2&p=${points}`));
+    const { page, errors } = await open(url("The Bézier Case", `/3?t=1/2&p=${points}`));
     expect(await compare(page)).toBe(caption(readPoints(points), 0.5, 3));
     expect(await compare(page)).toMatch(/The last is f\(t\) = \(4\.000, 3\.000\)\.$/);
     expect(await on(page, ".t-slider output").innerText()).toBe("1/2");
@@ -308,8 +381,8 @@ describe("A Simple general Case", () => {
       evaluateByInsertion(unit, t).value.forEach((v, j) => (gap = Math.max(gap, Math.abs(v - b[j]!))));
     }
     expect(await on(page, ".column-text .caption").last().innerText()).toBe(
-      `At 41 values of t in [1, 2] the coefficients from insertion and the basis functions are ${agreement(gap)}. ` +
-        "The printed coefficients sum to 0.875 at t = 3/2.",
+      `At 41 values of t the insertions and the basis functions are ${agreement(gap)}; ` +
+        "the printed coefficients sum to 0.875 at t = 3/2.",
     );
     expect(await on(page, ".printed-coefficient").isVisible()).toBe(true);
     expect(await on(page, "path.basis").count()).toBe(3);
@@ -326,6 +399,15 @@ describe("A Simple general Case", () => {
       correction: await on(page, ".correction").isVisible(),
     });
     expect(await seen()).toEqual({ dots: false, lines: false, printed: false, correction: false });
+    // Before any insertion the figure shows the knots, t's span and which of the four points play a role there.
+    expect(await on(page, "text.point-label").allTextContents()).toEqual(["p₀", "p₁", "p₂", "p₃"]);
+    expect(await on(page, ".active-point").count()).toBe(
+      [0, 1, 2, 3].filter((i) => {
+        const [lo, hi] = support(SMALL.knots, SMALL.degree, i);
+        return lo < 2 && hi > 1;
+      }).length,
+    );
+    expect(await on(page, ".active-point").count()).toBe(3);
     await page.keyboard.press("ArrowRight");
     await expect.poll(seen).toEqual({ dots: true, lines: false, printed: false, correction: true });
     await page.keyboard.press("ArrowRight");
@@ -345,7 +427,7 @@ describe("Properties", () => {
     return (
       `At t = ${formatFraction(t)} the points p${active[0]! + 1} to p${active[active.length - 1]! + 1} play a role, ` +
       `with weights ${active.map((i) => w[i]!.toFixed(3)).join(", ")} ` +
-      `(they sum to ${w.reduce((x, y) => x + y, 0).toFixed(3)}).`
+      `(they sum to ${Math.abs(w.reduce((x, y) => x + y, 0) - 1) < 1e-12 ? "1" : "a number other than 1"}).`
     );
   }
 
@@ -372,6 +454,13 @@ describe("Properties", () => {
     );
     expect(changed[changed.length - 1]!).toBeLessThanOrEqual(hi);
     expect(await on(page, ".moved-part").count()).toBe(1);
+    // Every point carries its name on the figure; those that play a role, their weight too.
+    const w = basis(B.knots, B.degree, 2.6);
+    expect(await on(page, "text.point-label").allTextContents()).toEqual(
+      w.map((v, i) => (v > 0 ? `p${"₀₁₂₃₄₅₆₇₈₉"[i + 1]}: ${v.toFixed(2)}` : `p${"₀₁₂₃₄₅₆₇₈₉"[i + 1]}`)),
+    );
+    // The knot axis marks t and shades its span [2, 4).
+    expect(await on(page, ".t-label").textContent()).toBe("t = 13/5");
     expect(errors).toEqual([]);
     await page.context().close();
   });

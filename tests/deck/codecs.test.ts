@@ -44,6 +44,24 @@ describe("a number codec", () => {
     expect(odd.check(4)).toEqual({ ok: false, message: "is even." });
     expect(odd.check(2.5)).toEqual({ ok: false, message: "must be a whole number from 0 to 9." });
   });
+  it("gives a rule's sentence after the link's value as a sentence of its own", () => {
+    const knot = number({
+      what: "the knot to insert",
+      initial: 1,
+      min: 0,
+      max: 4,
+      refine: (v) => (v === 0 ? "0 is an end of the domain; it cannot be inserted again." : null),
+    });
+    expect(read(knot, "x=0")).toEqual({
+      ok: false,
+      message:
+        'The knot to insert in this link ("0") was refused: 0 is an end of the domain; it cannot be inserted again.',
+    });
+    expect(read(knot, "x=5")).toEqual({
+      ok: false,
+      message: 'The knot to insert in this link ("5") must be a number from 0 to 4.',
+    });
+  });
   it("writes every number it accepts so that reading it back gives the same state", () => {
     fc.assert(
       fc.property(fc.double({ min: 0, max: 4, noNaN: true }), (v) => {

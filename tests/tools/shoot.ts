@@ -1,18 +1,23 @@
 /**
  * Screenshots of chosen slides and steps, to look at while working on a slide:
- *   npx tsx tests/tools/shoot.ts OUT_DIR 17/0 17/3 "18/2?p=..." [--phone] [--motion]
+ *   npx tsx tests/tools/shoot.ts OUT_DIR 17/0 17/3 "18/2?p=..." [--phone] [--motion] [--theme=dark] [--zoom=1.5]
  * It builds the single-file deck into OUT_DIR (once per call) and saves OUT_DIR/<slide>-<step>.png,
- * at 1280x720 (or 390x844 with --phone). Prints console errors it saw.
+ * at 1280x720 (or 390x844 with --phone); with --theme=dark (light, contrast, system) in that theme
+ * (the address's ?theme=), with --zoom the back-row zoom (as the reader's + keys leave it, kept
+ * in localStorage): <slide>-<step>-dark.png. Prints console errors it saw.
  */
 import { resolve } from "node:path";
 import { build } from "vite";
 import { chromium } from "playwright-core";
 import { launchChromium } from "../browser/setup.js";
+import { formatStored, STORAGE_KEY } from "../../src/deck/view.js";
 
 const [out, ...rest] = process.argv.slice(2);
 if (out === undefined) throw new Error("usage: shoot.ts OUT_DIR SLIDE/STEP ... [--phone]");
 const phone = rest.includes("--phone");
 const motion = rest.includes("--motion");
+const theme = rest.find((a) => a.startsWith("--theme="))?.slice("--theme=".length) ?? null;
+const zoom = rest.find((a) => a.startsWith("--zoom="))?.slice("--zoom=".length) ?? null;
 const targets = rest.filter((a) => !a.startsWith("--"));
 const root = resolve(import.meta.dirname, "../..");
 await build({
@@ -26,19 +31,25 @@ await build({
 const { browser } = await launchChromium((o) => chromium.launch(o));
 try {
   const context = await browser.newContext({
-    viewport: phone ? { width: 390, height: 844 } : { width: 1280, height: 764 },
+    viewport: phone ? { width: 390, height: 844 } : { width: 1280, height: 720 },
     reducedMotion: motion ? "no-preference" : "reduce",
   });
+  if (zoom !== null) {
+    const stored = formatStored({ theme: "system", zoom: Number(zoom) });
+    await context.addInitScript(([k, v]) => localStorage.setItem(k, v), [STORAGE_KEY, stored] as const);
+  }
   const page = await context.newPage();
   page.on("console", (m) => {
     if (m.type() === "error") console.log(`console error: ${m.text()}`);
   });
   page.on("pageerror", (e) => console.log(`page error: ${String(e)}`));
   for (const t of targets) {
-    await page.goto(`file://${resolve(out, "single/index.html")}#/${t}`);
+    const query = theme === null ? "" : `?theme=${theme}`;
+    await page.goto(`file://${resolve(out, "single/index.html")}${query}#/${t}`);
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
-    const file = resolve(out, `${t.replace(/[/?&=,;]/g, "-").slice(0, 60)}${phone ? "-phone" : ""}.png`);
+    const suffix = `${phone ? "-phone" : ""}${theme === null ? "" : `-${theme}`}${zoom === null ? "" : `-zoom${zoom}`}`;
+    const file = resolve(out, `${t.replace(/[/?&=,;]/g, "-").slice(0, 60)}${suffix}.png`);
     await page.screenshot({ path: file });
     console.log(file);
   }
