@@ -76,6 +76,14 @@ export function createOverview(host: HTMLElement, slides: readonly Slide[], on: 
       on.goTo(i + 1);
     });
     item.append(thumb, button);
+    // A slide that opens a part of the deck (beyond the lecture, the exercises): the part's name, a row of its own.
+    if (slide.part !== undefined) {
+      const head = document.createElement("li");
+      head.className = "overview-part";
+      head.innerHTML = `<h3></h3>`;
+      head.firstElementChild!.textContent = slide.part;
+      grid.append(head);
+    }
     grid.append(item);
     return { item, button, thumb, view: null, shows: "" };
   });
@@ -102,6 +110,7 @@ export function createOverview(host: HTMLElement, slides: readonly Slide[], on: 
     for (const [i, t] of tiles.entries()) {
       t.item.hidden = q !== "" && !slides[i]!.title.toLowerCase().includes(q) && String(i + 1) !== q;
     }
+    grid.querySelectorAll<HTMLElement>(".overview-part").forEach((h) => (h.hidden = q !== ""));
     const shown = visible();
     none.textContent = shown.length === 0 ? `No slide title contains "${filter.value.trim()}".` : "";
     const first = shown[0];

@@ -72,8 +72,13 @@ export interface Scene<S extends Schema, N extends string> {
 
 export interface SlideDefinition<S extends Schema, N extends string> {
   title: string;
-  /** The lecture's page (or pages) the slide reconstructs. */
+  /** The lecture's page (or pages) the slide reconstructs; "" for a slide beyond the lecture. */
   pages: string;
+  /**
+   * The part of the deck this slide opens, if it opens one (the contents head it with this name):
+   * the lecture is the first part; "Beyond the lecture" and the exercises come after.
+   */
+  part?: string;
   /** Named steps, in order; step 0 is the state before the first of them. */
   steps: readonly N[];
   /** The slide's editable state; every key is kept in the slide's link. */
@@ -101,6 +106,8 @@ export interface Layout {
 export interface Slide {
   readonly title: string;
   readonly pages: string;
+  /** The part of the deck this slide opens (see SlideDefinition.part). */
+  readonly part: string | undefined;
   readonly steps: readonly string[];
   /** The slide has state a reader can edit (it gets a Reset). */
   readonly editable: boolean;
@@ -182,6 +189,7 @@ export function defineSlide<S extends Schema = Record<never, never>, const N ext
   return {
     title: def.title,
     pages: def.pages,
+    part: def.part,
     steps: def.steps,
     notes: def.notes.trim(),
     editable: keys.length > 0,

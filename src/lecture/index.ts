@@ -10,3 +10,17 @@ export { functionSpline } from "./functionSpline.js";
 export { knotState } from "./knotState.js";
 export { parameterState } from "./parameterState.js";
 export { planePoints } from "./planePoints.js";
+export { END_DEGREE, END_POINTS, endKnots } from "./ends.js";
+export {
+  NET_BOX,
+  NET_SIZE,
+  SURFACE_KNOTS,
+  SURFACE_NET,
+  coordinate,
+  netPointName,
+  netRows,
+  netState,
+  surfaceOf,
+  tiltState,
+  turnState,
+} from "./surface.js";

@@ -31,34 +31,59 @@ export const wrapUp = defineSlide({
       root,
       "This covers our discussion of splines. See my notes for much of the mathematics behind it. Things missing:",
     );
+    // Each item's links in a row of their own under it, each large enough for a finger.
     const a = (title: string, text = title) => `<a href="${linkTo(title)}">${text}</a>`;
-    const items: [string, string][] = [
+    const items: [string, string, string[]][] = [
       [
         "End Conditions.",
-        "Not in this deck. Every knot vector here has its ends repeated exactly D times, so the curve starts at " +
-          "its first control point and ends at its last.",
+        "Now beyond the lecture, after this page: ends repeated D times, fewer times, or wrapped round.",
+        [
+          a("End Conditions: Clamped", "Clamped"),
+          a("End Conditions: Floating", "Floating"),
+          a("End Conditions: Closed", "Closed"),
+        ],
       ],
       [
         "Subdivision.",
-        "Not as its own page, but its engine is here: inserting knots refines the polygon without changing the " +
-          `curve (${a("The Knot Insertion")}), and inserting every knot D times cuts the curve into Bézier pieces ` +
-          `(${a("Decoupling: the insertions", "Decoupling")}).`,
+        "Now beyond the lecture: cutting corners is inserting every midpoint.",
+        [
+          a("Subdivision: Corner Cutting", "Corner cutting"),
+          a("Subdivision: Lane and Riesenfeld", "Lane and Riesenfeld"),
+        ],
       ],
-      ["Use in tensor-product surfaces.", "Not in this deck."],
+      [
+        "Use in tensor-product surfaces.",
+        "Now beyond the lecture: curves of curves, and Bézier patches.",
+        [
+          a("Tensor-Product Surfaces", "Surfaces"),
+          a("Surfaces: Curves of Curves", "Curves of curves"),
+          a("Surfaces: Decoupling and Dimension", "Decoupling"),
+        ],
+      ],
       [
         "Plot of the basis functions.",
-        `Now in the deck: ${a("Basis Functions")} plots those of [0,0,1,2,2], and ` +
-          `${a("Basis Functions: any knot vector", "the next page")} those of any knot vector you type.`,
+        "Now in the deck, for [0,0,1,2,2] and for any knot vector.",
+        [a("Basis Functions"), a("Basis Functions: any knot vector", "Any knot vector")],
       ],
     ];
     block(root, "ul", { className: "wrap-list" }).innerHTML = items
-      .map(([what, where]) => `<li><strong>${what}</strong> ${where}</li>`)
+      .map(
+        ([what, where, links]) =>
+          `<li><strong>${what}</strong> ${where}` +
+          (links.length === 0 ? "" : `<span class="wrap-links">${links.join(" ")}</span>`) +
+          "</li>",
+      )
       .join("");
     para(
       root,
-      "Every figure of this deck is drawn by one small spline kernel; press O for the contents, " +
-        "or Home to start again.",
+      "Every figure of this deck is computed as you watch, by the lecture's own algorithms. Beyond the lecture " +
+        "too: de Boor's algorithm as a table. Press O for the contents, or Home to start again.",
       { className: "caption" },
+    ).append(
+      Object.assign(document.createElement("span"), {
+        className: "wrap-links",
+        innerHTML: a("de Boor's Triangular Table"),
+      }),
     );
     return () => {};
   },

@@ -25,6 +25,15 @@ import { properties } from "./22-properties.js";
 import { basisFunctions, basisFunctionsAny } from "./23-basis-functions.js";
 import { decoupling, decouplingInsertions, decouplingPieces } from "./25-decoupling.js";
 import { wrapUp } from "./28-wrap-up.js";
+import { deBoorTableSlide } from "./29-de-boor-table.js";
+import { endClamped } from "./30-end-clamped.js";
+import { endFloating } from "./31-end-floating.js";
+import { endClosed } from "./32-end-closed.js";
+import { chaikin } from "./33-chaikin.js";
+import { laneRiesenfeldSlide } from "./34-lane-riesenfeld.js";
+import { surfaces } from "./35-surfaces.js";
+import { surfaceEvaluation } from "./36-surface-evaluation.js";
+import { surfaceDecoupling } from "./37-surface-decoupling.js";
 
 export const slides: readonly Slide[] = [
   title,
@@ -55,4 +64,13 @@ export const slides: readonly Slide[] = [
   decouplingInsertions,
   decouplingPieces,
   wrapUp,
+  deBoorTableSlide,
+  endClamped,
+  endFloating,
+  endClosed,
+  chaikin,
+  laneRiesenfeldSlide,
+  surfaces,
+  surfaceEvaluation,
+  surfaceDecoupling,
 ];

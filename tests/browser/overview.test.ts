@@ -188,6 +188,28 @@ describe("the overview (O or Esc)", () => {
     expect(await onScreen(page)).toMatchObject({ title: "Greville Abscissa", slide: 12 });
     expect(errors).toEqual([]);
   });
+
+  it("heads the slides beyond the lecture with the part's name, a row of its own, hidden while filtering", async () => {
+    const { page } = await open(deckUrl("index.html#/1"));
+    await page.keyboard.press("Escape");
+    await expect.poll(() => isOpen(page)).toBe(true);
+    const head = page.locator(".overview-part");
+    expect(await head.allInnerTexts()).toEqual(["Beyond the lecture"]);
+    // Right before the first slide beyond the lecture, after Wrap-Up, across the whole grid.
+    const next = await head.evaluate((h) => (h.nextElementSibling as HTMLElement).dataset.slide);
+    expect(Number(next)).toBe(SLIDE["Wrap-Up"] + 1);
+    const box = (await head.boundingBox())!;
+    const row = await page.locator(".overview-tile").evaluateAll((ts) => {
+      const first = ts.filter((t) => (t as HTMLElement).offsetTop === (ts[0] as HTMLElement).offsetTop);
+      return { left: first[0]!.getBoundingClientRect().left, right: first.at(-1)!.getBoundingClientRect().right };
+    });
+    expect(box.x).toBeCloseTo(row.left, 0);
+    expect(box.x + box.width).toBeCloseTo(row.right, 0);
+    // Not in the titles a filter sees, and gone while one is typed.
+    expect(await shownTitles(page)).not.toContain("Beyond the lecture");
+    await page.keyboard.type("end");
+    expect(await head.isVisible()).toBe(false);
+  });
 });
 
 describe("the laser (L) and the pen (D)", () => {

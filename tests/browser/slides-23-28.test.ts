@@ -4,7 +4,7 @@ import { basis, checkKnots, decouple, support } from "../../src/kernel/index.js"
 import { formatFraction } from "../../src/figures/fraction.js";
 import { agreement, B, O, SMALL } from "../../src/lecture/index.js";
 import { checkPieces, splineFor } from "../../src/lecture/decoupling.js";
-import { on, onScreen, SLIDE, url, useBrowser } from "./harness.js";
+import { on, onScreen, readText, SLIDE, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 
@@ -20,15 +20,28 @@ const follow = (page: Page, hash: string) => page.evaluate((h) => (location.hash
 const figureLabel = (page: Page) => on(page, ".column-figure svg.figure").getAttribute("aria-label");
 
 describe("Basis Functions", () => {
-  it("shows f₀ to f₃ of [0,0,1,2,2] one per step, each named with its peak", async () => {
+  it("shows the four unit polygons at step 0, then f₀ to f₃ of [0,0,1,2,2] one per step, with peaks", async () => {
     const { page, errors } = await open(url("Basis Functions"));
     const panels = on(page, ".basis-grid svg.figure");
     expect(await panels.count()).toBe(4);
-    const visible = () => on(page, ".basis-grid svg.figure:visible").count();
-    expect(await visible()).toBe(0);
+    // Step 0: every panel stands, with its polygon (4 control values, one of them 1) and no function yet.
+    expect(await on(page, ".basis-grid svg.figure:visible").count()).toBe(4);
+    const graphs = () => on(page, ".basis-grid svg.figure .layer-graph:not(.layer-hidden) path.piece").count();
+    expect(await graphs()).toBe(0);
+    for (let i = 0; i < 4; i++) {
+      const panel = panels.nth(i);
+      expect(await panel.locator("circle.handle").count()).toBe(4);
+      expect(await panel.getAttribute("aria-label")).toBe(
+        `The control polygon of f${i}: 1 at ξ${"₀₁₂₃"[i]}, 0 at the other Greville abscissae of [0,0,1,2,2].`,
+      );
+      // The Greville abscissae are named under the axis: ξ₀ to ξ₃.
+      expect(await panel.locator("text.xi-label").allTextContents()).toEqual(["ξ₀", "ξ₁", "ξ₂", "ξ₃"]);
+    }
+    expect(await on(page, ".basis-name").allInnerTexts()).toHaveLength(4);
+    // Each step draws the function of one more polygon (its two pieces).
     for (let k = 1; k <= 4; k++) {
       await page.keyboard.press("ArrowRight");
-      await expect.poll(visible).toBe(k);
+      await expect.poll(graphs).toBe(2 * k);
     }
     for (let i = 0; i < 4; i++) {
       const peak = Math.max(...Array.from({ length: 21 }, (_, s) => basis(SMALL.knots, SMALL.degree, s / 10)[i]!));
@@ -36,6 +49,21 @@ describe("Basis Functions", () => {
         `The basis function f${i} of [0,0,1,2,2]: the function of the control polygon with 1 in place ${i + 1}; ` +
           `its peak is ${peak.toFixed(2)}.`,
       );
+    }
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("draws the four panels large: side by side across the slide, each at least 250 px wide", async () => {
+    const { page, errors } = await open(url("Basis Functions", "/4"));
+    const boxes = await on(page, ".basis-grid svg.figure").evaluateAll((svgs) =>
+      svgs.map((s) => s.getBoundingClientRect().toJSON() as DOMRect),
+    );
+    for (const b of boxes) expect(b.width).toBeGreaterThan(250);
+    // In one row, left to right, in the order of the list of polygons.
+    for (let i = 1; i < 4; i++) {
+      expect(boxes[i]!.left).toBeGreaterThan(boxes[i - 1]!.right);
+      expect(Math.abs(boxes[i]!.top - boxes[0]!.top)).toBeLessThan(1);
     }
     expect(errors).toEqual([]);
     await page.context().close();
@@ -110,23 +138,59 @@ describe("Basis Functions: any knot vector", () => {
 
 const status = (page: Page) => on(page, ".eval-status").innerText();
 const detail = (page: Page) => on(page, ".column-text .caption").innerText();
+const count = (page: Page, selector: string) => on(page, `.column-figure svg.figure ${selector}`).count();
+const texts = (page: Page, selector: string) => on(page, `.column-figure svg.figure ${selector}`).allTextContents();
+
+/** How far each knot mark is from the curve drawn (SVG units). */
+const marksOffCurve = (page: Page) =>
+  on(page, ".column-figure svg.figure").evaluate((svg) => {
+    const paths = [...svg.querySelectorAll<SVGPathElement>("path.curve")];
+    return [...svg.querySelectorAll<SVGGElement>("g.knot-mark")].map((g) => {
+      const m = /translate\(([-\d.]+),([-\d.]+)\)/.exec(g.getAttribute("transform") ?? "")!;
+      const [x, y] = [Number(m[1]), Number(m[2])];
+      let best = Infinity;
+      for (const p of paths) {
+        const length = p.getTotalLength();
+        for (let i = 0; i <= 2000; i++) {
+          const q = p.getPointAtLength((length * i) / 2000);
+          best = Math.min(best, Math.hypot(q.x - x, q.y - y));
+        }
+      }
+      return best;
+    });
+  });
 
 describe("Decoupling", () => {
   it("says what must be inserted, for the lecture's B and for a knot vector from a link", async () => {
     const { page, errors } = await open(url("Decoupling"));
     expect(await status(page)).toBe("7 control points, degree 3.");
-    expect(await detail(page)).toBe("The knot vector [0, 0, 0, 1, 2, 2, 4, 4, 4].");
+    expect(await detail(page)).toBe(
+      "The knot vector [0, 0, 0, 1, 2, 2, 4, 4, 4]: under the curve, one dot for each time a knot occurs.",
+    );
+    // The control points by name, the interior knots marked on the curve, each knot as a stack of dots.
+    expect(await texts(page, "text.point-label")).toEqual(["p₁", "p₂", "p₃", "p₄", "p₅", "p₆", "p₇"]);
+    expect(await texts(page, "text.knot-mark-label")).toEqual(["t = 1", "t = 2"]);
+    for (const d of await marksOffCurve(page)) expect(d).toBeLessThan(1);
+    expect(await texts(page, "text.knot-value")).toEqual(["0", "1", "2", "4"]);
+    expect(await count(page, "circle.knot-dot")).toBe(9);
+    expect(await count(page, "circle.pending-dot")).toBe(0);
     await page.keyboard.press("ArrowRight");
     await expect
       .poll(() => detail(page))
-      .toBe("Raise 1 (now 1 time) 2 more times, 2 (now 2 times) 1 more time: 3 insertions in all.");
+      .toBe("Raise 1 (now 1 time) 2 more times, 2 (now 2 times) 1 more time: 3 insertions in all, the hollow dots.");
     expect(decouple(splineFor(B)).steps).toHaveLength(3);
+    // The step changes the figure: the insertions to make stand hollow on their stacks.
+    expect(await count(page, "circle.pending-dot")).toBe(3);
+    expect(await texts(page, "text.pending-count")).toEqual(["", "+2", "+1", ""]);
     await page.goto(url("Decoupling", "/1?knots=0,0,0,2,4,4,4&degree=3"));
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     expect(await status(page)).toBe("5 control points, degree 3.");
-    expect(await detail(page)).toBe("Raise 2 (now 1 time) 2 more times: 2 insertions in all.");
+    expect(await detail(page)).toBe("Raise 2 (now 1 time) 2 more times: 2 insertions in all, the hollow dots.");
     expect(decouple(splineFor(O)).steps).toHaveLength(2);
+    expect(await texts(page, "text.knot-mark-label")).toEqual(["t = 2"]);
+    for (const d of await marksOffCurve(page)) expect(d).toBeLessThan(1);
+    expect(await count(page, "circle.pending-dot")).toBe(2);
     await follow(page, "#/25/1?knots=0,0,0,2,4,4,4&degree=x");
     await expect
       .poll(() => page.locator(".toast").innerText())
@@ -145,6 +209,8 @@ describe("Decoupling", () => {
     const { page, errors } = await open(url("Decoupling: the insertions"));
     expect(await status(page)).toBe("3 insertions to make: one per step.");
     expect(await on(page, "circle.handle:visible").count()).toBe(7);
+    expect(await count(page, "circle.pending-dot")).toBe(3);
+    expect(await texts(page, "text.knot-mark-label")).toEqual(["t = 1", "t = 2"]);
     for (const [k, s] of run.steps.entries()) {
       await page.keyboard.press("ArrowRight");
       await expect
@@ -156,6 +222,12 @@ describe("Decoupling", () => {
       expect(await detail(page)).toBe(`Knot vector now [${s.spline.knots.join(", ")}].`);
       // The old polygon and the new one are drawn by the insertion, not as the polygon to move.
       expect(await on(page, "circle.handle:visible").count()).toBe(0);
+      // On the knot strip: one more dot (the new one ringed in colour), one fewer still to insert.
+      expect(await count(page, "circle.knot-dot")).toBe(s.spline.knots.length);
+      expect(await count(page, "circle.inserted-dot")).toBe(1);
+      expect(await count(page, "circle.pending-dot")).toBe(run.steps.length - k - 1);
+      // The curve does not move: the knots stay where they were on it.
+      for (const d of await marksOffCurve(page)) expect(d).toBeLessThan(1);
     }
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => status(page)).toBe("Nothing remains: all 3 insertions are made.");
@@ -167,6 +239,8 @@ describe("Decoupling", () => {
           `${D + 1} points each.`,
       );
     expect(await on(page, "g.bezier-piece").count()).toBe(run.segments.length);
+    // Each piece's parameter interval on the knot strip, in the piece's colour.
+    expect(await count(page, "line.strip-interval")).toBe(run.segments.length);
     await on(page, ".knot-example", { hasText: /^O$/ }).click();
     await expect.poll(() => page.url()).toMatch(/#\/26\/5\?knots=0,0,0,2,4,4,4&degree=3$/);
     expect(await status(page)).toBe(
@@ -200,12 +274,24 @@ describe("Decoupling", () => {
   });
 
   it("pulls the pieces apart and checks each against the B-spline, also for a typed knot vector", async () => {
-    const { page, errors } = await open(url("Decoupling: the Bézier pieces", "/1"));
+    const { page, errors } = await open(url("Decoupling: the Bézier pieces"));
     const curveShown = () => on(page, "path.curve").first().isVisible();
-    expect(await status(page)).toBe("3 Bézier pieces of degree 3, on [0, 1], [1, 2], [2, 4].");
+    // Step 0: the decoupled polygon as one polygon, the knots on the curve, every knot D times on the strip.
+    expect(await status(page)).toBe("The decoupled polygon.");
+    expect(await on(page, "circle.handle:visible").count()).toBe(decouple(splineFor(B)).spline.points.length);
+    expect(await count(page, "g.bezier-piece")).toBe(0);
+    expect(await count(page, "circle.knot-dot")).toBe(12);
+    expect(await texts(page, "text.knot-mark-label")).toEqual(["t = 1", "t = 2"]);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => status(page)).toBe("3 Bézier pieces of degree 3, on [0, 1], [1, 2], [2, 4].");
     expect(await curveShown()).toBe(true);
+    expect(await on(page, "circle.handle:visible").count()).toBe(0);
+    expect(await count(page, "g.bezier-piece")).toBe(3);
+    expect(await count(page, "line.strip-interval")).toBe(3);
     await page.keyboard.press("ArrowRight");
     await expect.poll(curveShown).toBe(false);
+    // Pulled apart, the pieces leave the curve, and its knot marks go with it.
+    expect(await count(page, "g.knot-mark")).toBe(0);
     await page.keyboard.press("ArrowRight");
     await expect
       .poll(() => detail(page))
@@ -251,19 +337,40 @@ describe("Decoupling", () => {
 describe("Wrap-Up", () => {
   it("links each item to the slide where the deck goes further", async () => {
     const { page, errors } = await open(url("Wrap-Up"));
+    // What the lecture says is missing is now beyond it: each item links to its slides.
     const targets = [
-      ["The Knot Insertion", "The Knot Insertion"],
-      ["Decoupling", "Decoupling: the insertions"],
+      ["Clamped", "End Conditions: Clamped"],
+      ["Floating", "End Conditions: Floating"],
+      ["Closed", "End Conditions: Closed"],
+      ["Corner cutting", "Subdivision: Corner Cutting"],
+      ["Lane and Riesenfeld", "Subdivision: Lane and Riesenfeld"],
+      ["Surfaces", "Tensor-Product Surfaces"],
+      ["Curves of curves", "Surfaces: Curves of Curves"],
+      ["Decoupling", "Surfaces: Decoupling and Dimension"],
       ["Basis Functions", "Basis Functions"],
-      ["the next page", "Basis Functions: any knot vector"],
+      ["Any knot vector", "Basis Functions: any knot vector"],
+      ["de Boor's Triangular Table", "de Boor's Triangular Table"],
     ] as const;
     for (const [text, title] of targets) {
       expect(await on(page, "a", { hasText: new RegExp(`^${text}$`) }).getAttribute("href")).toBe(`#/${SLIDE[title]}`);
     }
-    await on(page, "a", { hasText: "The Knot Insertion" }).click();
+    expect(await on(page, "a").count()).toBe(targets.length);
+    expect(await readText(on(page, ".wrap-list"))).not.toMatch(/Not in this deck/);
+    await on(page, "a", { hasText: "Floating" }).click();
     await expect
       .poll(() => onScreen(page))
-      .toEqual({ title: "The Knot Insertion", slide: SLIDE["The Knot Insertion"], step: 0 });
+      .toEqual({ title: "End Conditions: Floating", slide: SLIDE["End Conditions: Floating"], step: 0 });
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+  it("gives each link a finger's size on a phone", async () => {
+    const { page, errors } = await open(url("Wrap-Up"), { viewport: { width: 390, height: 844 }, hasTouch: true });
+    const links = on(page, ".wrap-links a");
+    expect(await links.count()).toBe(11);
+    for (const box of await links.evaluateAll((as) => as.map((a) => a.getBoundingClientRect().toJSON() as DOMRect))) {
+      expect(box.width).toBeGreaterThanOrEqual(44);
+      expect(box.height).toBeGreaterThanOrEqual(44);
+    }
     expect(errors).toEqual([]);
     await page.context().close();
   });

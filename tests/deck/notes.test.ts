@@ -8,7 +8,9 @@ const words = (text: string) => text.split(/\s+/).filter((w) => /[\p{L}\p{N}]/u.
 
 describe("the speaker notes", () => {
   it("are written for every slide, each its own", () => {
-    expect(slides.length).toBe(28);
+    // The lecture's 28 pages come first; the parts beyond it after.
+    const beyond = slides.findIndex((s) => s.part !== undefined);
+    expect(beyond === -1 ? slides.length : beyond).toBe(28);
     const seen = new Set(slides.map((s) => s.notes));
     expect(seen.size).toBe(slides.length);
   });
