@@ -62,11 +62,16 @@ const NEW_KNOT = "of the new knot";
  * is not mutated. t must lie inside the domain and occur fewer than D times.
  *
  * The new spline is built at once, O(n); the construction (`grevilleBefore`, `grevilleAfter`,
- * `weights`) when first read, then kept. The kernel knows the new spline to be valid: it does not
- * check it again when it is used.
+ * `weights`) when first read, then kept (below EAGER_BELOW control points at once, which costs less
+ * than three getters). The kernel knows the new spline to be valid: it does not check it again
+ * when it is used.
  */
 export function insertKnot(spline: Spline, t: number): Insertion {
-  const prep = prepare(spline);
+  return insertInto(prepare(spline), t);
+}
+
+/** insertKnot on a spline whose flat form the kernel has. */
+function insertInto(prep: Prepared, t: number): Insertion {
   const { degree: p, n, dim, U, P } = prep;
   // t's span k (U[k] <= t < U[k+1]) and how often t occurs already: the knots equal to it end at k.
   let k = -1;
@@ -78,48 +83,107 @@ export function insertKnot(spline: Spline, t: number): Insertion {
   if (k < 0 || before >= p) throw refusal(insertionProblem(prep, t)!);
 
   const knots = knotsWith(U, k, t);
-
-  // The D weights of the new points k - p + 1 .. k, and the points themselves, fresh arrays.
-  const alphas = new Array<number>(p);
+  // The points off the D new ones k - p + 1 .. k: fresh arrays.
   const points = new Array<Point>(n + 1);
-  if (dim === 2) for (let i = 0; i <= k - p; i++) points[i] = [P[2 * i]!, P[2 * i + 1]!];
-  else for (let i = 0; i <= k - p; i++) points[i] = pointAt(P, i, dim);
-  let first = -1;
-  let last = -1;
-  const q = new Array<number>(dim);
-  for (let i = k - p + 1; i <= k; i++) {
-    const alpha = insertionWeight(U, p, i, t);
-    alphas[i - (k - p + 1)] = alpha;
-    if (alpha === 0) {
-      points[i] = pointAt(P, i - 1, dim);
-      continue;
-    }
-    for (let c = 0; c < dim; c++) q[c] = (1 - alpha) * P[(i - 1) * dim + c]! + alpha * P[i * dim + c]!;
-    points[i] = [...q];
-    if (first < 0) first = i;
-    last = i;
+  if (dim === 2) {
+    for (let i = 0; i <= k - p; i++) points[i] = [P[2 * i]!, P[2 * i + 1]!];
+    for (let i = k + 1; i <= n; i++) points[i] = [P[2 * i - 2]!, P[2 * i - 1]!];
+  } else {
+    for (let i = 0; i <= k - p; i++) points[i] = pointAt(P, i, dim);
+    for (let i = k + 1; i <= n; i++) points[i] = pointAt(P, i - 1, dim);
   }
-  if (dim === 2) for (let i = k + 1; i <= n; i++) points[i] = [P[2 * i - 2]!, P[2 * i - 1]!];
-  else for (let i = k + 1; i <= n; i++) points[i] = pointAt(P, i - 1, dim);
-
-  const next = madeSpline(p, knots, points, () => inserted(prep, k, t, alphas));
-  return new InsertionResult(next, t, k, before, first < 0 ? null : [first, last], prep, alphas);
+  return finish(prep, k, t, before, knots, points);
 }
 
 /**
- * The Greville abscissae of the knots of the padded vector U (b_1 .. b_m at U[1 .. m]), with t
- * inserted at position k when k >= 0: each sum of D knots taken in order, from 0, as
- * `grevilleUnchecked` takes it, so the same numbers.
+ * The rest of an insertion at span k: the D new points k - p + 1 .. k (the others are in `points`
+ * already), their weights, the new spline and the result: below EAGER_BELOW points a plain object
+ * with the construction made at once, from EAGER_BELOW on an InsertionResult that makes it when read.
  */
-function grevilleOfPadded(U: Float64Array, k: number, t: number, p: number): number[] {
-  const m = U.length - 2 + (k >= 0 ? 1 : 0);
-  const n = m - p + 1;
+function finish(prep: Prepared, k: number, t: number, before: number, knots: number[], points: Point[]): Insertion {
+  const { degree: p, n, dim, U, P } = prep;
+  const alphas = new Array<number>(p);
+  let first = -1;
+  let last = -1;
+  for (let i = k - p + 1; i <= k; i++) {
+    const alpha = insertionWeight(U, p, i, t);
+    alphas[i - (k - p + 1)] = alpha;
+    if (dim === 2) {
+      const x = P[2 * i - 2]!;
+      const y = P[2 * i - 1]!;
+      if (alpha === 0) {
+        points[i] = [x, y];
+        continue;
+      }
+      points[i] = [(1 - alpha) * x + alpha * P[2 * i]!, (1 - alpha) * y + alpha * P[2 * i + 1]!];
+    } else {
+      if (alpha === 0) {
+        points[i] = pointAt(P, i - 1, dim);
+        continue;
+      }
+      const q = new Array<number>(dim);
+      for (let c = 0; c < dim; c++) q[c] = (1 - alpha) * P[(i - 1) * dim + c]! + alpha * P[i * dim + c]!;
+      points[i] = q;
+    }
+    if (first < 0) first = i;
+    last = i;
+  }
+
+  const next = madeSpline(p, knots, points, () => inserted(prep, k, t, alphas));
+  const changed: [number, number] | null = first < 0 ? null : [first, last];
+  if (n >= EAGER_BELOW) return new InsertionResult(next, t, k, before, changed, prep, alphas);
+  // Small: the construction at once, as plain data (cheaper than three getters).
+  const own = grevilleOf(prep);
+  const grevilleBefore = own.slice();
+  const grevilleAfter = grevilleAfterInsertion(own, U, k, t, p);
+  return {
+    spline: next,
+    t,
+    position: k,
+    multiplicityBefore: before,
+    multiplicityAfter: before + 1,
+    grevilleBefore,
+    grevilleAfter,
+    weights: insertionWeights(grevilleAfter, k, p, alphas),
+    changed,
+  };
+}
+
+/** Gr of the knots of `prep`, computed once per spline and kept (the kernel's copy: hand out a slice). */
+function grevilleOf(prep: Prepared): readonly number[] {
+  return (prep.greville ??= grevilleOfKnots(prep.U, prep.degree));
+}
+
+/**
+ * The Greville abscissae of the knots of the padded vector U (b_1 .. b_m at U[1 .. m]): each sum of
+ * D knots taken in order, from 0, as `grevilleUnchecked` takes it, so the same numbers.
+ */
+function grevilleOfKnots(U: Float64Array, p: number): number[] {
+  const n = U.length - 1 - p;
   const xi = new Array<number>(n);
   for (let i = 0; i < n; i++) {
     let sum = 0;
-    for (let j = i; j < i + p; j++) sum += k < 0 || j < k ? U[j + 1]! : j === k ? t : U[j]!;
+    for (let j = i + 1; j <= i + p; j++) sum += U[j]!;
     xi[i] = sum / p;
   }
+  return xi;
+}
+
+/**
+ * Gr of the padded vector U with t inserted at position k, from Gr of U itself (`before`): the
+ * abscissae off the D new ones are sums of the same knots in the same order, so the same numbers
+ * as summing the new vector's knots anew; only the D around k are summed.
+ */
+function grevilleAfterInsertion(before: readonly number[], U: Float64Array, k: number, t: number, p: number): number[] {
+  const n = before.length;
+  const xi = new Array<number>(n + 1);
+  for (let i = 0; i <= k - p; i++) xi[i] = before[i]!;
+  for (let i = k - p + 1; i <= k; i++) {
+    let sum = 0;
+    for (let j = i; j < i + p; j++) sum += j < k ? U[j + 1]! : j === k ? t : U[j]!;
+    xi[i] = sum / p;
+  }
+  for (let i = k + 1; i <= n; i++) xi[i] = before[i - 1]!;
   return xi;
 }
 
@@ -133,13 +197,17 @@ function knotsWith(U: Float64Array, k: number, t: number): number[] {
   return knots;
 }
 
-/** Below this many control points the construction costs less than putting it off: it is made at once. */
+/**
+ * Below this many control points the construction costs less than putting it off (three own getters
+ * cost some 240 ns, about what the construction of 24 points costs): it is made at once.
+ */
 const EAGER_BELOW = 24;
 
 /**
- * The Insertion that insertKnot returns: plain data, and from EAGER_BELOW control points on, the
- * construction (grevilleBefore, grevilleAfter, weights) as getters of its own that compute it when
- * first read and then keep it. So it reads, spreads and compares as an object of nine fields.
+ * The Insertion that insertKnot returns from EAGER_BELOW control points on (below, a plain object):
+ * plain data, and the construction (grevilleBefore, grevilleAfter, weights) as getters of its own
+ * that compute it when first read and then keep it. So it reads, spreads and compares as an object
+ * of nine fields.
  */
 class InsertionResult {
   // Declared only: the constructor makes them, in the order of the Insertion interface.
@@ -179,24 +247,20 @@ class InsertionResult {
     this.position = position;
     this.multiplicityBefore = multiplicityBefore;
     this.multiplicityAfter = multiplicityBefore + 1;
-    if (prep.n < EAGER_BELOW) {
-      this.grevilleBefore = this.#grevilleBefore();
-      this.grevilleAfter = this.#grevilleAfter();
-      this.weights = this.#weightsOf();
-    } else {
-      Object.defineProperty(this, "grevilleBefore", InsertionResult.#lazyBefore);
-      Object.defineProperty(this, "grevilleAfter", InsertionResult.#lazyAfter);
-      Object.defineProperty(this, "weights", InsertionResult.#lazyWeights);
-    }
+    Object.defineProperty(this, "grevilleBefore", InsertionResult.#lazyBefore);
+    Object.defineProperty(this, "grevilleAfter", InsertionResult.#lazyAfter);
+    Object.defineProperty(this, "weights", InsertionResult.#lazyWeights);
     this.changed = changed;
   }
 
   #grevilleBefore(): number[] {
-    return (this.#before ??= grevilleOfPadded(this.#prep.U, -1, 0, this.#prep.degree));
+    return (this.#before ??= grevilleOf(this.#prep).slice());
   }
 
   #grevilleAfter(): number[] {
-    return (this.#after ??= grevilleOfPadded(this.#prep.U, this.#k, this.#t, this.#prep.degree));
+    // From the kernel's own abscissae, not from grevilleBefore: that list is the caller's once read.
+    const prep = this.#prep;
+    return (this.#after ??= grevilleAfterInsertion(grevilleOf(prep), prep.U, this.#k, this.#t, prep.degree));
   }
 
   #weightsOf(): InsertionWeight[] {
@@ -256,19 +320,20 @@ export function insertionWeights(
   p: number,
   alphas: ArrayLike<number>,
 ): InsertionWeight[] {
-  const weights = new Array<InsertionWeight>(eta.length);
-  for (let i = 0; i < eta.length; i++) {
-    const e = eta[i]!;
-    if (i <= k - p) weights[i] = { index: i, left: i, right: i, weight: 0, eta: e };
-    else if (i > k) weights[i] = { index: i, left: i - 1, right: i - 1, weight: 0, eta: e };
-    else {
-      const alpha = alphas[i - (k - p + 1)]!;
-      weights[i] =
-        alpha === 0
-          ? { index: i, left: i - 1, right: i - 1, weight: 0, eta: e }
-          : { index: i, left: i - 1, right: i, weight: alpha, eta: e };
-    }
+  const len = eta.length;
+  const weights = new Array<InsertionWeight>(len);
+  // Copies up to k - p, the D combinations, then copies again: three runs, no test per entry.
+  const start = Math.max(0, Math.min(len, k - p + 1));
+  const end = Math.max(start, Math.min(len, k + 1));
+  for (let i = 0; i < start; i++) weights[i] = { index: i, left: i, right: i, weight: 0, eta: eta[i]! };
+  for (let i = start; i < end; i++) {
+    const alpha = alphas[i - (k - p + 1)]!;
+    weights[i] =
+      alpha === 0
+        ? { index: i, left: i - 1, right: i - 1, weight: 0, eta: eta[i]! }
+        : { index: i, left: i - 1, right: i, weight: alpha, eta: eta[i]! };
   }
+  for (let i = end; i < len; i++) weights[i] = { index: i, left: i - 1, right: i - 1, weight: 0, eta: eta[i]! };
   return weights;
 }
 

@@ -35,6 +35,8 @@ export interface Prepared extends KnotFrame {
   bezier: FlatBezier | undefined;
   /** Filled in by the first evaluateMany: the spline's Bezier pieces, ready for evaluation. */
   pieces: PowerPieces | undefined;
+  /** Filled in by the first insertKnot: the Greville abscissae of the knots (the kernel's, never handed out). */
+  greville: readonly number[] | undefined;
 }
 
 /**
@@ -428,6 +430,7 @@ class PreparedSpline implements Prepared {
   readonly b: number;
   bezier: FlatBezier | undefined = undefined;
   pieces: PowerPieces | undefined = undefined;
+  greville: readonly number[] | undefined = undefined;
 
   constructor(
     readonly degree: number,

@@ -76,4 +76,36 @@ describe("the shorter paths give the numbers of the general one", () => {
       { numRuns: 200 },
     );
   });
+
+  it("insertKnot on a new spline equals insertKnot on a known one (its Greville abscissae kept), and in space", () => {
+    fc.assert(
+      fc.property(plane, ({ spline, t }) => {
+        const known: Spline = { ...spline };
+        const problems = checkInsertion(known, t);
+        checkSpline(known); // now known: insertKnot takes its flat form
+        const fresh = () => insertKnot({ degree: spline.degree, knots: spline.knots, points: spline.points }, t);
+        if (problems.length > 0) {
+          expect(fresh).toThrow(problems[0]!.message);
+          return;
+        }
+        const a = fresh();
+        const b = insertKnot(known, t);
+        expect({ ...a }).toEqual({ ...b });
+        // Again, from the abscissae the kernel kept: the lists it handed out are the caller's to change.
+        const expected = { ...b, grevilleBefore: [...b.grevilleBefore], grevilleAfter: [...b.grevilleAfter] };
+        b.grevilleBefore.fill(NaN);
+        b.grevilleAfter.fill(NaN);
+        expect({ ...insertKnot(known, t) }).toEqual(expected);
+        // The new splines of both are known valid, and a second insertion into them agrees too.
+        if (checkInsertion(b.spline, t).length === 0) {
+          expect({ ...insertKnot(a.spline, t) }).toEqual({ ...insertKnot(b.spline, t) });
+        }
+        // Lifted into space, the same insertion by the general path.
+        const space = insertKnot(lifted(spline), t);
+        expect(a.spline.knots).toEqual(space.spline.knots);
+        expect(a.spline.points).toEqual(space.spline.points.map((p) => p.slice(0, 2)));
+      }),
+      { numRuns: 300 },
+    );
+  });
 });
