@@ -36,6 +36,8 @@ export interface KnotAxisDraw {
   defects?: boolean;
   /** Mark the two end knots (each a stack of D dots in the lecture's convention) in their own colour. */
   ends?: boolean;
+  /** Which knots have their value written under them (default: every one; a knot on its way somewhere may not). */
+  labelled?: (value: number) => boolean;
 }
 
 export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
@@ -97,7 +99,7 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
         .select("text.knot-value")
         .attr("y", 20)
         .attr("text-anchor", "middle")
-        .text((r) => (o.values === false ? "" : formatFraction(r.value)));
+        .text((r) => (o.values === false || show.labelled?.(r.value) === false ? "" : formatFraction(r.value)));
       stack
         .select("text.knot-defect")
         // One line under the knot value, in ems: the two never overlap, whatever the label size.

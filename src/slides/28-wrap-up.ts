@@ -1,17 +1,17 @@
 import { defineSlide } from "../deck/slide.js";
 import { block, para } from "./layout.js";
 
-/** The lecture's list of what it left out, each with where the deck goes further (or that it does not). */
+/** The lecture's list of what it left out, each with the slides where the deck goes further. */
 export const wrapUp = defineSlide({
   title: "Wrap-Up",
   pages: "28",
   notes: `
     The lecture's last page: what it left out, and where the deck goes further. No steps.
 
-    Go through the four items. End conditions: not in the deck; every knot vector here has its ends repeated
-    exactly $D$ times, so the curve starts at the first control point and ends at the last. Subdivision: its
-    engine is knot insertion and decoupling; the links go there. Tensor-product surfaces: not in the deck. Plot
-    of the basis functions: now on two pages, also linked.
+    Go through the four items; each now links to its slides beyond the lecture, after this page. End
+    conditions: the lecture's ends repeated $D$ times, fewer (floating), or wrapped round (closed).
+    Subdivision: corner cutting as inserting every midpoint. Tensor-product surfaces: curves of curves. The
+    basis functions: two pages of the lecture. De Boor's table is there too.
 
     Ask the room: which page of today already does subdivision? Answer: "The Knot Insertion", and on a large
     scale "Decoupling: the insertions": inserting knots refines the polygon without moving the curve, and

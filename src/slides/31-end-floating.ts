@@ -1,3 +1,4 @@
+import { number, optional } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
@@ -7,16 +8,27 @@ import { knotFrame } from "../figures/knotFrame.js";
 import { keepPlaced, placeLabel } from "../figures/labelSpot.js";
 import { animate } from "../figures/motion.js";
 import { planeFigure } from "../figures/planeFigure.js";
+import { rangeInput } from "../figures/rangeInput.js";
 import { xy, type XY } from "../figures/xy.js";
 import { clampEnds, splineDomain } from "../kernel/index.js";
 import { END_DEGREE, END_POINTS, endKnots, planePoints } from "../lecture/index.js";
-import { bullets, para } from "./layout.js";
+import { block, bullets, para } from "./layout.js";
 
 const D = END_DEGREE;
 const GENERAL = { ends: "at-most-D" } as const;
 /** The steps that raise the multiplicity of the domain's start, b_D = 0: to 2, then to D. */
 const RAISE = ["The start knot twice", "The start knot D times"] as const;
 const two = (p: readonly number[]) => `(${p[0]!.toFixed(2)}, ${p[1]!.toFixed(2)})`;
+
+/**
+ * The knots with the start knot's multiplicity x, from 1 to D; between two whole multiplicities the
+ * knots before the start are on their way onto it (what the slider drags, and the steps tween).
+ */
+function knotsAt(x: number): number[] {
+  const k = Math.floor(x);
+  const [a, b] = [endKnots(k, 1), endKnots(Math.min(D, k + 1), 1)];
+  return a.map((v, i) => v + (b[i]! - v) * (x - k));
+}
 
 /**
  * The weights of f(t_0) on the control points, where t_0 is the start of the domain: the first
@@ -51,7 +63,11 @@ export const endFloating = defineSlide({
     functions sum to 1; the lecture's clamped vectors hide this, since there $b_D = b_1$.
   `,
   steps: ["Uniform knots", "The domain", "Where the curve starts", ...RAISE],
-  state: { p: planePoints(END_POINTS) },
+  state: {
+    p: planePoints(END_POINTS),
+    /** The start knot's multiplicity, dragged (none: as the step says). */
+    mult: optional(number({ what: "how often the start knot occurs", initial: 1, min: 1, max: D, digits: 2 })),
+  },
   layout: { columns: "even" },
   build({ text, figure, set, state }) {
     para(text, "The same polygon on uniform knots, no knot repeated: the ends float.");
@@ -89,6 +105,16 @@ export const endFloating = defineSlide({
     const axis = knotAxis(k.layer("axis"), { x: k.x, baseline: 48 });
     const band = k.layer("domain").append("rect").attr("class", "domain-band").attr("y", 6).attr("height", 46);
     const bandLabel = k.layer("domain").append("text").attr("class", "domain-label").attr("y", 4);
+    // From the step that asks where the curve starts: the start knot's multiplicity, to drag from 1 to D.
+    const holder = block(figure, "div", { from: "Where the curve starts" });
+    const slider = rangeInput(holder, {
+      label: "start knot, times",
+      min: 1,
+      max: D,
+      step: 0.05,
+      value: 1,
+      onInput: (v) => set({ mult: v }),
+    });
     const status = para(figure, "", { className: "caption" });
 
     /** The multiplicity drawn last (transient: a tween starts from it), and the running tween. */
@@ -99,7 +125,8 @@ export const endFloating = defineSlide({
       const { spline: clamped } = clampEnds({ degree: D, knots, points: p });
       fig.curve.draw(clamped);
       fig.polygon.draw(p, { textOf: (i) => names(i) });
-      axis.draw(knots, D);
+      // Knots on their way onto the start (the slider between two whole multiplicities) are not written.
+      axis.draw(knots, D, { labelled: (v) => Number.isInteger(v) });
       const dom = splineDomain(knots, D, GENERAL);
       band.attr("x", r2(k.x(dom.from))).attr("width", r2(k.x(dom.to) - k.x(dom.from)));
       bandLabel
@@ -111,11 +138,14 @@ export const endFloating = defineSlide({
         );
     }
 
-    return ({ p }, step, how) => {
+    return ({ p, mult }, step, how) => {
       const n = p.length;
-      const target = step.from(RAISE[1]) ? D : step.from(RAISE[0]) ? 2 : 1;
+      const target = mult ?? (step.from(RAISE[1]) ? D : step.from(RAISE[0]) ? 2 : 1);
+      slider.set(target);
       const starting = step.from("Where the curve starts");
-      const knots = endKnots(target, 1);
+      const knots = knotsAt(target);
+      // As read: to two decimals, exact fractions where they are.
+      const shownKnots = knots.map((b) => formatFraction(Math.round(b * 100) / 100));
       const dom = splineDomain(knots, D, GENERAL);
       k.show("domain", step.from("The domain"));
       const names = (i: number) => `p${sub(i + 1)}`;
@@ -131,7 +161,7 @@ export const endFloating = defineSlide({
           .select("circle")
           .attr("cx", r2(f.x(q[0])))
           .attr("cy", r2(f.y(q[1])));
-        const names = marks.select<SVGTextElement>("text").text(still ? "f(0)" : "");
+        const names = marks.select<SVGTextElement>("text").text(still ? `f(${formatFraction(dom.from)})` : "");
         if (still)
           keepPlaced(f.svg.node(), "curve-start", () =>
             names.each(function () {
@@ -140,7 +170,7 @@ export const endFloating = defineSlide({
           );
       };
       stop();
-      const from = endKnots(shown, 1);
+      const from = knotsAt(shown);
       const ms = shown === target ? 0 : how.ms;
       shown = target;
       stop = animate(ms, (t) => {
@@ -156,19 +186,21 @@ export const endFloating = defineSlide({
       const m = knots.length;
       if (!starting) {
         status.textContent =
-          `${m} knots, ${n} control points (m − D + 1 = ${m} − ${D} + 1); the curve lives on ` +
-          `[b${sub(dom.fromKnot)}, b${sub(dom.toKnot)}] = [${dom.from}, ${dom.to}].`;
+          `${m} knots, ${n} control points (m − D + 1 = ${m} − ${D} + 1)` +
+          (step.from("The domain")
+            ? `; the curve lives on [b${sub(dom.fromKnot)}, b${sub(dom.toKnot)}] = [${dom.from}, ${dom.to}].`
+            : ".");
       } else {
         const times = dom.multiplicity[0] === 1 ? "once" : dom.multiplicity[0] === 2 ? "twice" : `${D} times`;
         status.textContent =
-          `b = [${knots.join(",")}]: the start 0 occurs ${times}, and f(0) = ${mix} = ${two(start)}` +
+          `b = [${shownKnots.join(",")}]: the start 0 occurs ${times}, and f(0) = ${mix} = ${two(start)}` +
           (gap < 1e-9
             ? ": the curve starts at p₁, clamped as in the lecture; its other end still floats."
             : `, ${gap.toFixed(2)} from p₁.`);
       }
       f.describe(`A cubic B-spline on ${n} control points with a floating end. ${status.textContent}`);
       k.describe(
-        `The knots [${knots.join(", ")}]; the domain [${dom.from}, ${dom.to}] runs from knot ${dom.fromKnot} ` +
+        `The knots [${shownKnots.join(", ")}]; the domain [${dom.from}, ${dom.to}] runs from knot ${dom.fromKnot} ` +
           `to knot ${dom.toKnot}; its start occurs ${dom.multiplicity[0]} time${dom.multiplicity[0] === 1 ? "" : "s"}.`,
       );
     };

@@ -157,7 +157,7 @@ export const endClosed = defineSlide({
         status.textContent =
           `At the seam f(${from}) = f(${to}) = ${pair(seamPoint)}; ` +
           `the derivatives of orders 0 to ${smooth - 1} agree: C${sup(smooth - 1)}` +
-          (smooth === D ? `, and f${sup(D)} jumps, as at every knot.` : ".");
+          (smooth === D ? `, and ${ORDER[D] ?? `the derivative of order ${D}`} jumps, as at every knot.` : ".");
       }
       f.describe(`A closed cubic B-spline on ${n} control points. ${status.textContent}`);
       k.describe(

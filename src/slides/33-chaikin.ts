@@ -2,7 +2,7 @@ import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { groups } from "../figures/groups.js";
-import { knotAxis } from "../figures/knotAxis.js";
+import { knotAxis, sub } from "../figures/knotAxis.js";
 import { knotFrame } from "../figures/knotFrame.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { xy, type XY } from "../figures/xy.js";
@@ -97,7 +97,7 @@ export const chaikin = defineSlide({
       // At the last step the figure is back at level 1, as the insertions make it.
       const shown = asInsertion ? 1 : reached;
       const level = levels[shown]!;
-      fig.draw(s, { points: { textOf: (i) => `p${i + 1}`, classOf: () => (shown > 0 ? "idle-point" : null) } });
+      fig.draw(s, { points: { textOf: (i) => `p${sub(i + 1)}`, classOf: () => (shown > 0 ? "idle-point" : null) } });
       // The polygons of the levels before, dashed; the level shown, with its points.
       const older = levels.slice(1, shown).map((l) => pathOf(l.spline.points, f.x, f.y));
       f.layer("older")

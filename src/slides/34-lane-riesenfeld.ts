@@ -3,6 +3,7 @@ import { defineSlide } from "../deck/slide.js";
 import { r2 } from "../figures/frame.js";
 import { groups } from "../figures/groups.js";
 import { planeFigure } from "../figures/planeFigure.js";
+import { sub } from "../figures/knotAxis.js";
 import { xy, type XY } from "../figures/xy.js";
 import { laneRiesenfeld, subdivide, type Point, type Spline, type SubdivisionLevel } from "../kernel/index.js";
 import { agreement, planePoints } from "../lecture/index.js";
@@ -56,7 +57,7 @@ export const laneRiesenfeldSlide = defineSlide({
 
     Steps: "Double, then average D times: level 1" draws the rounds of averaging (thin) and the new polygon.
     "Level 2" and "Level 3" do it again: the table shows the points (2n − D for n), the distance to the curve,
-    and the ratio, which tends to 1/4. "Against the insertions": the polygons are the insertions of every
+    and the ratio to the level before. "Against the insertions": the polygons are the insertions of every
     midpoint (the rings are Lane and Riesenfeld's points): they agree everywhere except the first and last
     $2(D - 1)$ points, where the lecture's end knots (multiplicity $D$) are not evenly spaced.
 
@@ -124,7 +125,7 @@ export const laneRiesenfeldSlide = defineSlide({
       const last = step.from(AGAINST);
       const shown = last ? LEVELS.length : reached;
       const level = levels[shown]!;
-      fig.draw(s, { points: { textOf: (i) => `p${i + 1}`, classOf: () => (shown > 0 ? "idle-point" : null) } });
+      fig.draw(s, { points: { textOf: (i) => `p${sub(i + 1)}`, classOf: () => (shown > 0 ? "idle-point" : null) } });
       const older = levels.slice(1, shown).map((l) => pathOf(l.spline.points, f.x, f.y));
       f.layer("older")
         .selectAll("polyline")
@@ -187,7 +188,7 @@ export const laneRiesenfeldSlide = defineSlide({
           : `Level ${shown}: ${level.spline.points.length} points, ${d} rounds of averaging after doubling; ` +
             `the polygon is ${level.distance.distance.toFixed(4)} from the curve, ` +
             `${(level.distance.distance / levels[shown - 1]!.distance.distance).toFixed(3)} times as far as ` +
-            "before (the ratio tends to 1/4).";
+            "before.";
       f.describe(`A degree-${d} curve with its control polygon. ${status.textContent}`);
     };
   },

@@ -56,7 +56,7 @@ export const surfaces = defineSlide({
       [
         "Together they are the isolines of the surface " +
           "$S(u,v) = \\sum_{j} \\sum_{i} N_i(u)\\, M_j(v)\\, p_{ij}$: " +
-          "it starts at the corner $p_{11}$ and ends at $p_{55}$.",
+          `it starts at the corner $p_{11}$ and ends at $p_{${NET_SIZE.u}${NET_SIZE.v}}$.`,
         "The surface",
       ],
     ]);
@@ -72,7 +72,7 @@ export const surfaces = defineSlide({
       height: 470,
       radius: 3.2,
       center: [2, 2, 0.9],
-      label: "A bicubic surface over a net of 5 by 5 control points.",
+      label: `A bicubic surface over a net of ${NET_SIZE.u} by ${NET_SIZE.v} control points.`,
       nameOf: (k, p) => `${nameOf(k)} at (${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])})`,
       onMove(k, to) {
         const net = state().net.map((p, j): XYZ => (j === k ? to : p));

@@ -8,6 +8,7 @@ import { evaluateMany, evaluateSurface, evaluateSurfaceByCurves, rowCurve, type 
 import {
   SURFACE_KNOTS as K,
   coordinate as fmt,
+  NET_SIZE,
   netPointName,
   netRows,
   netState,
@@ -52,8 +53,8 @@ export const surfaceEvaluation = defineSlide({
     net: netState(),
     turn: turnState(),
     tilt: tiltState(),
-    u: parameter("u", 1.2),
-    v: parameter("v", 2.5),
+    u: parameter("the parameter u", 1.2),
+    v: parameter("the parameter v", 2.5),
   },
   layout: { columns: "even", dense: true },
   build({ text, figure, set, setAndReplay, state }) {
@@ -67,7 +68,7 @@ export const surfaceEvaluation = defineSlide({
           "Evaluate each row at u",
         ],
         [
-          "The points $q_1, \\ldots, q_5$ are the control polygon of a curve in $v$: the curve " +
+          `The points $q_1, \\ldots, q_${NET_SIZE.v}$ are the control polygon of a curve in $v$: the curve ` +
             "$v \\mapsto S(u, v)$ on the surface.",
           "The row points are a polygon in v",
         ],
@@ -142,7 +143,8 @@ export const surfaceEvaluation = defineSlide({
         status.textContent = `u = ${U}, v = ${V}. The net has ${s.points.length} rows of ${s.points[0]!.length}.`;
       } else if (!polygon) {
         status.textContent =
-          `Each of the ${run.rows.length} rows: ${times(inserted)} of u = ${U}, then q_j is read off ` + `its polygon.`;
+          `Each of the ${run.rows.length} rows: ${times(inserted)} of u = ${U}, then its point ` +
+          `(q₁ … q${sub(run.rows.length)}) is read off its polygon.`;
       } else if (!done) {
         status.textContent = `q₁ … q${sub(run.rows.length)}: a cubic curve in v over the same O, on the surface.`;
       } else {

@@ -66,7 +66,7 @@ export const surfaceDecoupling = defineSlide({
       [
         "The dimension count: one basis function $N_i(u)\\, M_j(v)$ per point of the net, so " +
           `$\\dim = ${dims.u} \\cdot ${dims.v} = ${dims.total}$: the product of the dimensions ` +
-          `$m - D + 1 = ${K.knots.length} - ${K.degree} + 1$ of the two curve spaces.`,
+          `$\{m - D + 1 = ${K.knots.length} - ${K.degree} + 1}$ of the two curve spaces.`,
         "The dimension count",
       ],
     ]);

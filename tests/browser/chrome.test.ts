@@ -139,7 +139,7 @@ describe("on a phone", () => {
     }
     await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
     await expect.poll(() => onScreen(page)).toMatchObject({ slide: 4 });
-    expect(page.url()).toMatch(/\/index\.html#\/4\/\d+$/);
+    await expect.poll(() => page.url()).toMatch(/\/index\.html#\/4\/\d+$/);
     expect(errors).toEqual([]);
   });
 });

@@ -28,6 +28,14 @@ const HOSTILE = [
   `knots=${many(5000, "0")}&degree=3`,
   "moved=maybe",
   "%E0%A4%A=1",
+  // The surfaces: the net of heights, the view, the two parameters.
+  `net=${many(25, huge)}`,
+  `net=${many(25, "NaN")}`,
+  `net=${many(4000, "1")}`,
+  `turn=${huge}&tilt=-${huge}`,
+  "turn=abc&tilt=1e9",
+  `u=${huge}&v=NaN`,
+  "u=5e-324&v=-5e-324",
 ];
 
 describe("hostile links", () => {

@@ -133,12 +133,14 @@ describe("End Conditions: Floating", () => {
     const { page, errors } = await open(url("End Conditions: Floating", "/1"));
     const knots = endKnots(1, 1);
     const dom = splineDomain(knots, D, { ends: "at-most-D" });
-    expect(await caption(page)).toBe(
-      `9 knots, 7 control points (m − D + 1 = 9 − 3 + 1); the curve lives on [b₃, b₇] = [${dom.from}, ${dom.to}].`,
-    );
+    // The domain is the next step's: not given away before it.
+    expect(await caption(page)).toBe("9 knots, 7 control points (m − D + 1 = 9 − 3 + 1).");
     expect(await on(page, ".domain-band").isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => on(page, ".domain-label").textContent()).toBe("domain [b₃, b₇] = [0, 4]");
+    expect(await caption(page)).toBe(
+      `9 knots, 7 control points (m − D + 1 = 9 − 3 + 1); the curve lives on [b₃, b₇] = [${dom.from}, ${dom.to}].`,
+    );
     expect(await on(page, ".domain-band").isVisible()).toBe(true);
     expect(await on(page, ".knot-dot").count()).toBe(knots.length);
     await page.keyboard.press("ArrowRight");
@@ -175,6 +177,37 @@ describe("End Conditions: Floating", () => {
     const h = await handles(page);
     expect(apart(await valuePoint(page, "curve-start"), h[0]!)).toBeLessThan(0.02);
     expect(await on(page, ".knot-stacks g.knot", { hasText: /^0$/ }).locator("circle").count()).toBe(3);
+    expect(errors).toEqual([]);
+  });
+
+  it("drags the start knot's multiplicity from 1 to D: the start slides onto p₁, and the link keeps it", async () => {
+    const { page, errors } = await open(url("End Conditions: Floating", "/3"));
+    const p1 = (await handles(page))[0]!;
+    const slider = on(page, ".t-slider input");
+    const distances: number[] = [];
+    // The link writes a multiplicity as the deck writes numbers: exact fractions where they are.
+    for (const [x, written] of [
+      ["1", "1"],
+      ["1.5", "3/2"],
+      ["2", "2"],
+      ["2.5", "5/2"],
+      ["3", "3"],
+    ] as const) {
+      await slider.fill(x);
+      await expect.poll(() => linked(page).get("mult")).toBe(written);
+      distances.push(apart(await valuePoint(page, "curve-start"), p1));
+    }
+    // Nearer p₁ at every value, and on it at D.
+    for (let i = 1; i < distances.length; i++) expect(distances[i]!).toBeLessThan(distances[i - 1]!);
+    expect(distances.at(-1)!).toBeLessThan(0.02);
+    expect(await caption(page)).toMatch(/^b = \[0,0,0,1,2,3,4,5,6\]: the start 0 occurs 3 times/);
+    // Between two whole multiplicities the knot on its way is drawn but not written (it would sit on 0's label).
+    await slider.fill("2.5");
+    await expect.poll(() => caption(page)).toMatch(/^b = \[-1\/2,0,0,1,2,3,4,5,6\]/);
+    expect(await on(page, ".knot-stacks text.knot-value").allTextContents()).not.toContain("-1/2");
+    // The link opens it as it was left.
+    const fresh = await open(page.url());
+    expect(await fresh.page.locator("section.slide:not([hidden]) .t-slider output").innerText()).toBe("5/2");
     expect(errors).toEqual([]);
   });
 
@@ -248,7 +281,7 @@ describe("End Conditions: Closed", () => {
     await expect.poll(() => rows(page)).toEqual(expected(END_POINTS));
     const seam = expected(END_POINTS)[0]![1];
     expect(await caption(page)).toBe(
-      `At the seam f(0) = f(7) = ${seam}; the derivatives of orders 0 to 2 agree: C², and f³ jumps, as at every knot.`,
+      `At the seam f(0) = f(7) = ${seam}; the derivatives of orders 0 to 2 agree: C², and f‴ jumps, as at every knot.`,
     );
     expect(await on(page, "g.seam-point text").textContent()).toBe("f(0) = f(7)");
     expect(errors).toEqual([]);
