@@ -19,6 +19,71 @@ interface Obstacles {
   points: [XY, number][];
 }
 
+/**
+ * Points along a path written as the figures write them (absolute M, L, C and Q, as d3-path
+ * makes them), every few units; null for anything else (then the browser measures the path).
+ * Reading the numbers is far cheaper than asking the browser for points along the path, which a
+ * label placed on every move of a drag would do hundreds of times.
+ */
+export function samplePath(d: string, every = 3): XY[] | null {
+  if (d === "") return [];
+  if (/[^MLCQZ\d\s,.eE+-]/.test(d)) return null;
+  const out: XY[] = [];
+  let at: XY | null = null;
+  let start: XY | null = null;
+  const line = (a: XY, b: XY) => {
+    const n = Math.max(1, Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / every));
+    for (let i = 1; i <= n; i++) out.push([a[0] + ((b[0] - a[0]) * i) / n, a[1] + ((b[1] - a[1]) * i) / n]);
+  };
+  for (const m of d.matchAll(/([MLCQZ])([^MLCQZ]*)/g)) {
+    const v =
+      m[2]!.trim() === ""
+        ? []
+        : m[2]!
+            .trim()
+            .split(/[\s,]+/)
+            .map(Number);
+    if (v.some((x) => !Number.isFinite(x))) return null;
+    const op = m[1]!;
+    const size = { M: 2, L: 2, C: 6, Q: 4, Z: 0 }[op]!;
+    if (op === "Z") {
+      if (at !== null && start !== null) line(at, start);
+      at = start;
+      continue;
+    }
+    if (v.length === 0 || v.length % size !== 0) return null;
+    for (let i = 0; i < v.length; i += size) {
+      if (op === "M" && i === 0) {
+        at = start = [v[0]!, v[1]!];
+        out.push(at);
+        continue;
+      }
+      if (at === null) return null;
+      const a: XY = at;
+      if (op === "M" || op === "L") line(a, [v[i]!, v[i + 1]!]);
+      else {
+        // A Bézier segment: its control polygon's length bounds its own, so that many samples.
+        const ps: XY[] = [a];
+        for (let j = 0; j < size; j += 2) ps.push([v[i + j]!, v[i + j + 1]!]);
+        let hull = 0;
+        for (let j = 1; j < ps.length; j++) hull += Math.hypot(ps[j]![0] - ps[j - 1]![0], ps[j]![1] - ps[j - 1]![1]);
+        const n = Math.max(1, Math.ceil(hull / every));
+        for (let k = 1; k <= n; k++) {
+          // de Casteljau at k / n.
+          const s = k / n;
+          const q = ps.map((p): XY => [p[0], p[1]]);
+          for (let r = 1; r < q.length; r++)
+            for (let j = 0; j < q.length - r; j++)
+              q[j] = [(1 - s) * q[j]![0] + s * q[j + 1]![0], (1 - s) * q[j]![1] + s * q[j + 1]![1]];
+          out.push(q[0]!);
+        }
+      }
+      at = [v[i + size - 2]!, v[i + size - 1]!];
+    }
+  }
+  return out;
+}
+
 /** The figure's label size in its own units, now: label px times units per px (as `--u` will be) times zoom. */
 function emOf(svg: SVGSVGElement, text: SVGTextElement): number {
   const width = svg.clientWidth;
@@ -76,6 +141,11 @@ function obstacles(
   const curve: XY[] = [];
   for (const path of svg.querySelectorAll<SVGPathElement>("path.curve, path.piece")) {
     if (path.closest(".layer-hidden") !== null) continue;
+    const sampled = samplePath(path.getAttribute("d") ?? "");
+    if (sampled !== null) {
+      curve.push(...sampled);
+      continue;
+    }
     const length = path.getTotalLength();
     for (let s = 0; s <= length; s += 3) {
       const p = path.getPointAtLength(s);
