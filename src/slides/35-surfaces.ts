@@ -1,6 +1,5 @@
 import { defineSlide } from "../deck/slide.js";
 import { isolineValues, surfaceQuads } from "../figures/surfaceQuads.js";
-import { surfaceView, type XYZ } from "../figures/surfaceView.js";
 import { evaluateSurface, surfaceDimension, surfaceIsolines } from "../kernel/index.js";
 import {
   NET_SIZE,
@@ -13,7 +12,8 @@ import {
   tiltState,
   turnState,
 } from "../lecture/index.js";
-import { block, bullets, para } from "./layout.js";
+import { bullets, para } from "./layout.js";
+import { netView } from "./netView.js";
 
 const dims = surfaceDimension(K.knots, K.degree, K.knots, K.degree);
 const nameOf = (k: number) => netPointName(k);
@@ -66,19 +66,10 @@ export const surfaces = defineSlide({
         "screen; hold Shift to change only its height (or Page Up, Page Down).",
       { className: "caption" },
     );
-    const message = block(figure, "p", { className: "state-message", role: "status" });
-    const view = surfaceView(figure, {
-      width: 560,
-      height: 470,
-      radius: 3.2,
-      center: [2, 2, 0.9],
+    const view = netView(figure, {
       label: `A bicubic surface over a net of ${NET_SIZE.u} by ${NET_SIZE.v} control points.`,
-      nameOf: (k, p) => `${nameOf(k)} at (${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])})`,
-      onMove(k, to) {
-        const net = state().net.map((p, j): XYZ => (j === k ? to : p));
-        message.textContent = set({ net }) ?? "";
-      },
-      onTurn: (v) => (message.textContent = set({ turn: v.turn, tilt: v.tilt }) ?? ""),
+      net: () => state().net,
+      set,
     });
     const status = para(figure, "", { className: "caption" });
 

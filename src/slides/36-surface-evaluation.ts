@@ -3,13 +3,11 @@ import { formatFraction } from "../figures/fraction.js";
 import { sub } from "../figures/knotAxis.js";
 import { rangeInput } from "../figures/rangeInput.js";
 import { surfaceQuads } from "../figures/surfaceQuads.js";
-import { surfaceView, type XYZ } from "../figures/surfaceView.js";
 import { evaluateMany, evaluateSurface, evaluateSurfaceByCurves, rowCurve, type Spline } from "../kernel/index.js";
 import {
   SURFACE_KNOTS as K,
   coordinate as fmt,
   NET_SIZE,
-  netPointName,
   netRows,
   netState,
   surfaceOf,
@@ -18,6 +16,7 @@ import {
 } from "../lecture/index.js";
 import { number } from "../deck/codecs.js";
 import { block, bullets, para } from "./layout.js";
+import { netView } from "./netView.js";
 
 const [low, high] = [K.knots[0]!, K.knots[K.knots.length - 1]!];
 const parameter = (what: string, initial: number) => number({ what, initial, min: low, max: high, digits: 2 });
@@ -94,19 +93,10 @@ export const surfaceEvaluation = defineSlide({
       onInput: (v) => setAndReplay({ v }),
     });
     const status = para(text, "", { className: "caption" });
-    const message = block(figure, "p", { className: "state-message", role: "status" });
-    const view = surfaceView(figure, {
-      width: 560,
-      height: 470,
-      radius: 3.2,
-      center: [2, 2, 0.9],
+    const view = netView(figure, {
       label: "A bicubic surface, evaluated as curves of curves.",
-      nameOf: (k, p) => `${netPointName(k)} at (${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])})`,
-      onMove(k, to) {
-        const net = state().net.map((p, j): XYZ => (j === k ? to : p));
-        message.textContent = set({ net }) ?? "";
-      },
-      onTurn: (v) => (message.textContent = set({ turn: v.turn, tilt: v.tilt }) ?? ""),
+      net: () => state().net,
+      set,
     });
     para(figure, "Drag the background to turn the view; drag a point (with Shift: its height).", {
       className: "caption",

@@ -1,6 +1,6 @@
 import { defineSlide } from "../deck/slide.js";
 import { surfaceQuads } from "../figures/surfaceQuads.js";
-import { surfaceView, type XYZ } from "../figures/surfaceView.js";
+import type { XYZ } from "../figures/surfaceView.js";
 import {
   decoupleSurface,
   dimension,
@@ -9,17 +9,9 @@ import {
   surfaceIsolines,
   type Surface,
 } from "../kernel/index.js";
-import {
-  SURFACE_KNOTS as K,
-  coordinate as fmt,
-  netPointName,
-  netRows,
-  netState,
-  surfaceOf,
-  tiltState,
-  turnState,
-} from "../lecture/index.js";
-import { block, bullets, para } from "./layout.js";
+import { SURFACE_KNOTS as K, netRows, netState, surfaceOf, tiltState, turnState } from "../lecture/index.js";
+import { bullets, para } from "./layout.js";
+import { netView } from "./netView.js";
 
 const dims = surfaceDimension(K.knots, K.degree, K.knots, K.degree);
 const interior = distinctKnots(K.knots, K.degree).slice(1, -1);
@@ -70,20 +62,7 @@ export const surfaceDecoupling = defineSlide({
         "The dimension count",
       ],
     ]);
-    const message = block(figure, "p", { className: "state-message", role: "status" });
-    const view = surfaceView(figure, {
-      width: 560,
-      height: 470,
-      radius: 3.2,
-      center: [2, 2, 0.9],
-      label: "A bicubic surface and its control net.",
-      nameOf: (k, p) => `${netPointName(k)} at (${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])})`,
-      onMove(k, to) {
-        const net = state().net.map((p, j): XYZ => (j === k ? to : p));
-        message.textContent = set({ net }) ?? "";
-      },
-      onTurn: (v) => (message.textContent = set({ turn: v.turn, tilt: v.tilt }) ?? ""),
-    });
+    const view = netView(figure, { label: "A bicubic surface and its control net.", net: () => state().net, set });
     const status = para(figure, "", { className: "caption" });
 
     return ({ net, turn, tilt }, step) => {

@@ -3,10 +3,11 @@
  * (tests/browser/legibility.ts) on every slide and step, at 1280x720 (the stage at scale 1) and on
  * a 390x844 phone, and prints per size a summary and the worst items:
  *   npx tsx tests/tools/legibility.ts [OUT_DIR] [--json FILE] [--slides 4,12,23]
- * OUT_DIR (default /tmp/legibility) holds the build; --json writes every report too.
+ * OUT_DIR (default: legibility in the system's temporary folder) holds the build; --json writes every report too.
  */
 import { writeFileSync } from "node:fs";
-import { resolve } from "node:path";
+import { tmpdir } from "node:os";
+import { join, resolve } from "node:path";
 import { build } from "vite";
 import { chromium } from "playwright-core";
 import { showStep } from "../browser/harness.js";
@@ -18,7 +19,8 @@ const flag = (name: string): string | undefined => {
   const i = args.indexOf(name);
   return i < 0 ? undefined : args[i + 1];
 };
-const out = resolve(args.find((a, i) => !a.startsWith("--") && !args[i - 1]?.startsWith("--")) ?? "/tmp/legibility");
+const given = args.find((a, i) => !a.startsWith("--") && !args[i - 1]?.startsWith("--"));
+const out = resolve(given ?? join(tmpdir(), "legibility"));
 const jsonFile = flag("--json");
 const only = flag("--slides")
   ?.split(",")
