@@ -29,12 +29,12 @@ if (query.has("print")) {
   document.documentElement.classList.add("print-mode");
   app.remove();
   // ?print: every step of every slide; ?print=slides: each slide at its last step; ?print=notes: each
-  // slide at its last step with its speaker notes.
+  // slide at its last step with its speaker notes; ?print=solutions: the exercises with their worked solutions.
   const form = query.get("print");
   const pages =
     form === "notes"
       ? buildNotesPrint(printRoot, slides)
-      : buildPrint(printRoot, slides, form === "slides" ? "slides" : "steps");
+      : buildPrint(printRoot, slides, form === "slides" || form === "solutions" ? form : "steps", query.get("seed"));
   printRoot.dataset.pages = String(pages);
   printRoot.dataset.ready = "true";
 } else if (query.has("presenter") && !query.has("embed")) {

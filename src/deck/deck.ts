@@ -138,6 +138,8 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     section.setAttribute("aria-labelledby", `slide-${index + 1}-title`);
     section.setAttribute("aria-roledescription", "slide");
     section.hidden = true;
+    // An exercise slide is marked with the exercises it asks (a course site may style or find them).
+    if (slide.exercise !== undefined) section.dataset.exercise = slide.exercise.join(" ");
     const h = section.querySelector("h2")!;
     h.id = `slide-${index + 1}-title`;
     h.tabIndex = -1;
@@ -147,7 +149,7 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
       reset.type = "button";
       reset.className = "slide-reset";
       reset.textContent = "Reset";
-      reset.title = "Back to the lecture's example";
+      reset.title = slide.exercise === undefined ? "Back to the lecture's example" : "Back to the first problem";
       section.append(reset);
     }
     chrome.stage.append(section);

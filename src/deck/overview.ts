@@ -12,6 +12,7 @@
 import { slidePage } from "./slidePage.js";
 import { formatHash } from "./location.js";
 import type { MountedSlide, Slide, SlideEnv } from "./slide.js";
+import { progress } from "../exercises/progress.js";
 
 export interface OverviewActions {
   goTo(slide: number): void;
@@ -76,6 +77,12 @@ export function createOverview(host: HTMLElement, slides: readonly Slide[], on: 
       on.goTo(i + 1);
     });
     item.append(thumb, button);
+    // An exercise slide: how many of its exercises are solved (on this device), in words and a mark.
+    if (slide.exercise !== undefined) {
+      const solved = document.createElement("p");
+      solved.className = "exercise-progress";
+      item.append(solved);
+    }
     // A slide that opens a part of the deck (beyond the lecture, the exercises): the part's name, a row of its own.
     if (slide.part !== undefined) {
       const head = document.createElement("li");
@@ -243,6 +250,14 @@ export function createOverview(host: HTMLElement, slides: readonly Slide[], on: 
         else t.button.removeAttribute("aria-current");
       });
       for (const t of tiles) refresh(t);
+      const solved = progress();
+      tiles.forEach((t, i) => {
+        const ids = slides[i]!.exercise;
+        const line = t.item.querySelector(".exercise-progress");
+        if (ids === undefined || line === null) return;
+        const done = ids.filter((id) => solved.solved(id)).length;
+        line.textContent = `${done === ids.length ? "✓ " : ""}${done} of ${ids.length} solved`;
+      });
       filter.value = "";
       dialog.showModal();
       applyFilter();

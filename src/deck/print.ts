@@ -16,13 +16,23 @@ const PRINT_ENV: SlideEnv = {
  * motion, with its controls as paper shows them (`asPrinted`). Show it once the section is in the
  * page, so that its figures are laid out.
  */
-function printedSlide(spec: Slide, step: number, className: string): { section: HTMLElement; show: () => void } {
+function printedSlide(
+  spec: Slide,
+  step: number,
+  className: string,
+  solutions = false,
+  params: URLSearchParams | null = null,
+): { section: HTMLElement; show: () => void } {
   const { page: section, body } = slidePage(spec.title, { tag: "section", className });
   return {
     section,
     show: () => {
-      spec.mount(body, PRINT_ENV).show(step, false);
+      const view = spec.mount(body, PRINT_ENV);
+      if (params !== null) view.restore(params);
+      view.show(step, false);
       asPrinted(body);
+      // An exercise's worked solution is on its page, hidden until asked for: the solutions print shows it.
+      if (solutions) body.querySelectorAll<HTMLElement>(".exercise-worked").forEach((el) => (el.hidden = false));
     },
   };
 }
@@ -74,8 +84,12 @@ function asPrinted(root: HTMLElement): void {
   });
 }
 
-/** The printed forms: every step of every slide (?print), or each slide at its last step (?print=slides). */
-export type PrintForm = "steps" | "slides";
+/**
+ * The printed forms: every step of every slide (?print), each slide at its last step (?print=slides),
+ * or the exercises alone with their worked solutions (?print=solutions). An exercise slide prints every
+ * question (one per step) in each form.
+ */
+export type PrintForm = "steps" | "slides" | "solutions";
 
 /**
  * The printed deck: one page per slide, and with "steps" one per step of an animated slide (step 0
@@ -83,16 +97,29 @@ export type PrintForm = "steps" | "slides";
  * slide, at its last step. Replay from a known state is what makes this possible: a page for step
  * k is just show(k).
  */
-export function buildPrint(container: HTMLElement, slides: readonly Slide[], form: PrintForm = "steps"): number {
+export function buildPrint(
+  container: HTMLElement,
+  slides: readonly Slide[],
+  form: PrintForm = "steps",
+  /** The exercises' problem number (?print=solutions&seed=17: the sheet of the problems handed out as #/N?seed=17). */
+  seed: string | null = null,
+): number {
   container.replaceChildren();
   let pages = 0;
   slides.forEach((spec, i) => {
     const last = spec.steps.length;
-    for (let step = form === "slides" ? last : 0; step <= last; step++) {
-      const { section: page, show } = printedSlide(spec, step, "slide print-page");
+    const exercise = spec.exercise !== undefined;
+    if (form === "solutions" && !exercise) return;
+    for (let step = form === "slides" && !exercise ? last : 0; step <= last; step++) {
+      const params = exercise && seed !== null ? new URLSearchParams({ seed }) : null;
+      const { section: page, show } = printedSlide(spec, step, "slide print-page", form === "solutions", params);
       const foot = document.createElement("footer");
       foot.className = "print-footer";
-      if (form === "slides") {
+      if (exercise) {
+        const of = last > 0 ? `, question ${step + 1} of ${last + 1}` : "";
+        page.setAttribute("aria-label", `${spec.title}${of}${form === "solutions" ? ", with its solution" : ""}`);
+        foot.textContent = `${i + 1} / ${slides.length}${last > 0 ? ` · question ${step + 1} of ${last + 1}` : ""}`;
+      } else if (form === "slides") {
         page.setAttribute("aria-label", `${spec.title}${last > 0 ? `, at its last step, ${last} of ${last}` : ""}`);
         foot.textContent = `${i + 1} / ${slides.length}${last > 0 ? ` · its last step, ${last} of ${last}` : ""}`;
       } else {

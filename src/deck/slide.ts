@@ -79,6 +79,11 @@ export interface SlideDefinition<S extends Schema, N extends string> {
    * the lecture is the first part; "Beyond the lecture" and the exercises come after.
    */
   part?: string;
+  /**
+   * The ids of the exercises the slide asks, when it is an exercise slide: its section is marked
+   * data-exercise, the contents show which are solved, and ?print=solutions prints it.
+   */
+  exercise?: readonly string[];
   /** Named steps, in order; step 0 is the state before the first of them. */
   steps: readonly N[];
   /** The slide's editable state; every key is kept in the slide's link. */
@@ -108,6 +113,8 @@ export interface Slide {
   readonly pages: string;
   /** The part of the deck this slide opens (see SlideDefinition.part). */
   readonly part: string | undefined;
+  /** The exercises it asks, when it is an exercise slide (see SlideDefinition.exercise). */
+  readonly exercise: readonly string[] | undefined;
   readonly steps: readonly string[];
   /** The slide has state a reader can edit (it gets a Reset). */
   readonly editable: boolean;
@@ -190,6 +197,7 @@ export function defineSlide<S extends Schema = Record<never, never>, const N ext
     title: def.title,
     pages: def.pages,
     part: def.part,
+    exercise: def.exercise,
     steps: def.steps,
     notes: def.notes.trim(),
     editable: keys.length > 0,

@@ -1,4 +1,7 @@
-/** The deck's slides, in the lecture's order (page by page). One file per slide. */
+/**
+ * The deck's slides, in the lecture's order (page by page), with an exercise slide after each section.
+ * One file per slide.
+ */
 import type { Slide } from "../deck/slide.js";
 import { title } from "./01-title.js";
 import { anIssue } from "./02-an-issue.js";
@@ -11,6 +14,7 @@ import { knotVector } from "./08-knot-vector.js";
 import { smallExample } from "./09-small-example.js";
 import { largerExample } from "./10-larger-example.js";
 import { moreExamples } from "./11-more-examples.js";
+import { exerciseDimension } from "./exercise-dimension.js";
 import { grevilleAbscissa } from "./12-greville-abscissa.js";
 import { reCap } from "./13-re-cap.js";
 import { deCasteljauSlide } from "./14-de-casteljau.js";
@@ -47,6 +51,7 @@ export const slides: readonly Slide[] = [
   smallExample,
   largerExample,
   moreExamples,
+  exerciseDimension,
   grevilleAbscissa,
   reCap,
   deCasteljauSlide,

@@ -117,46 +117,53 @@ export async function visibleMarkup(page: Page): Promise<string> {
   });
 }
 
-/** Where the tests expect each slide (checked against the contents in navigation.test.ts). */
-export const SLIDE = {
-  "B-Splines": 1,
-  "An Issue": 2,
-  "Option 2": 3,
-  "Piece-wise Polynomials": 4,
-  "Piece-wise Polynomials: the picture": 5,
-  Defect: 6,
-  "Free Dimensions": 7,
-  "Knot Vector": 8,
-  "Interpretation: A Small Example": 9,
-  "Pictorially, a larger example": 10,
-  "Interpretation: More Examples": 11,
-  "Greville Abscissa": 12,
-  "Re-Cap": 13,
-  "The de Casteljau procedure": 14,
-  "The General Case": 15,
-  "The Control Polygon": 16,
-  "The Knot Insertion": 17,
-  Pictorially: 18,
-  Evaluation: 19,
-  "The Bézier Case": 20,
-  "A Simple general Case": 21,
-  Properties: 22,
-  "Basis Functions": 23,
-  "Basis Functions: any knot vector": 24,
-  Decoupling: 25,
-  "Decoupling: the insertions": 26,
-  "Decoupling: the Bézier pieces": 27,
-  "Wrap-Up": 28,
-  "de Boor's Triangular Table": 29,
-  "End Conditions: Clamped": 30,
-  "End Conditions: Floating": 31,
-  "End Conditions: Closed": 32,
-  "Subdivision: Corner Cutting": 33,
-  "Subdivision: Lane and Riesenfeld": 34,
-  "Tensor-Product Surfaces": 35,
-  "Surfaces: Curves of Curves": 36,
-  "Surfaces: Decoupling and Dimension": 37,
-} as const;
+/**
+ * The deck's slides by title, in order: SLIDE["Knot Vector"] is where the tests expect it (checked against the
+ * contents in navigation.test.ts). Exercise slides sit between the lecture's, so the numbers are counted here.
+ */
+const TITLES = [
+  "B-Splines",
+  "An Issue",
+  "Option 2",
+  "Piece-wise Polynomials",
+  "Piece-wise Polynomials: the picture",
+  "Defect",
+  "Free Dimensions",
+  "Knot Vector",
+  "Interpretation: A Small Example",
+  "Pictorially, a larger example",
+  "Interpretation: More Examples",
+  "Exercise: Dimension",
+  "Greville Abscissa",
+  "Re-Cap",
+  "The de Casteljau procedure",
+  "The General Case",
+  "The Control Polygon",
+  "The Knot Insertion",
+  "Pictorially",
+  "Evaluation",
+  "The Bézier Case",
+  "A Simple general Case",
+  "Properties",
+  "Basis Functions",
+  "Basis Functions: any knot vector",
+  "Decoupling",
+  "Decoupling: the insertions",
+  "Decoupling: the Bézier pieces",
+  "Wrap-Up",
+  "de Boor's Triangular Table",
+  "End Conditions: Clamped",
+  "End Conditions: Floating",
+  "End Conditions: Closed",
+  "Subdivision: Corner Cutting",
+  "Subdivision: Lane and Riesenfeld",
+  "Tensor-Product Surfaces",
+  "Surfaces: Curves of Curves",
+  "Surfaces: Decoupling and Dimension",
+] as const;
+export const SLIDE = Object.fromEntries(TITLES.map((t, i) => [t, i + 1])) as {
+  readonly [T in (typeof TITLES)[number]]: number;
+};
 
 /** The text a reader sees, with each formula written as its TeX (KaTeX keeps it in an annotation). */
 export async function readText(locator: import("playwright-core").Locator): Promise<string> {

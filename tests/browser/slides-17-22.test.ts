@@ -14,7 +14,7 @@ import {
   type Spline,
 } from "../../src/kernel/index.js";
 import { agreement, B, B_VALUES, bezierSpline, O, O_VALUES, SMALL } from "../../src/lecture/index.js";
-import { drag, on, SHOTS, url, useBrowser } from "./harness.js";
+import { drag, on, SHOTS, SLIDE, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 
@@ -194,7 +194,7 @@ describe("Pictorially", () => {
     const expected = readPoints(points).map((q, i) => label(`p${i + 1}`, q));
     expect(await handles(page)).toEqual(expected);
     await expectMidpoints(page);
-    await page.evaluate(() => (location.hash = "#/18/4?p=1,1;2,3"));
+    await page.evaluate((h) => (location.hash = h), `#/${SLIDE["Pictorially"]}/4?p=1,1;2,3`);
     await expect
       .poll(() => toast(page))
       .toBe(
@@ -277,7 +277,7 @@ describe("Evaluation, the deck's centrepiece", () => {
     const { page, errors } = await open(url("Evaluation", "/5?t=1/2"));
     expect(await on(page, ".parameter-handle").getAttribute("aria-valuetext")).toBe("t = 1/2");
     expect(await status(page)).toBe(readOff(0.5));
-    await page.evaluate(() => (location.hash = "#/19/1?t=9"));
+    await page.evaluate((h) => (location.hash = h), `#/${SLIDE["Evaluation"]}/1?t=9`);
     await expect
       .poll(() => toast(page))
       .toBe('The parameter t in this link ("9") must be a number from 0 to 4. The slide keeps what it showed.');
@@ -348,7 +348,7 @@ describe("The Bézier Case", () => {
     expect(await compare(page)).toBe(caption(readPoints(points), 0.5, 3));
     expect(await compare(page)).toMatch(/The last is f\(t\) = \(4\.000, 3\.000\)\.$/);
     expect(await on(page, ".t-slider output").innerText()).toBe("1/2");
-    await page.evaluate((p) => (location.hash = `#/20/3?t=2&p=${p}`), points);
+    await page.evaluate((h) => (location.hash = h), `#/${SLIDE["The Bézier Case"]}/3?t=2&p=${points}`);
     await expect
       .poll(() => toast(page))
       .toBe('The parameter t in this link ("2") must be a number from 0 to 1. The slide keeps what it showed.');
@@ -484,7 +484,7 @@ describe("Properties", () => {
     const at: [number, number] = [Number(await dot.getAttribute("cx")), Number(await dot.getAttribute("cy"))];
     expect(hull.length).toBeGreaterThanOrEqual(3);
     expect(polygonContains(hull, at)).toBe(true);
-    await page.evaluate((p) => (location.hash = `#/22/1?t=5&p=${p}`), points);
+    await page.evaluate((h) => (location.hash = h), `#/${SLIDE["Properties"]}/1?t=5&p=${points}`);
     await expect
       .poll(() => toast(page))
       .toBe('The parameter t in this link ("5") must be a number from 0 to 4. The slide keeps what it showed.');

@@ -124,7 +124,7 @@ describe("Basis Functions: any knot vector", () => {
     expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 1, 1]");
     expect(await on(page, ".knot-degree").inputValue()).toBe("3");
     expect(await figureLabel(page)).toBe(anyLabel([0, 0, 0, 1, 1, 1], 3, 4));
-    await follow(page, "#/24/1?knots=0,0,1&degree=3");
+    await follow(page, `#/${SLIDE["Basis Functions: any knot vector"]}/1?knots=0,0,1&degree=3`);
     await expect
       .poll(() => page.locator(".toast").innerText())
       .toBe(`The knot vector in this link was refused: ${refusal([0, 0, 1], 3)} The slide keeps what it showed.`);
@@ -191,7 +191,7 @@ describe("Decoupling", () => {
     expect(await texts(page, "text.knot-mark-label")).toEqual(["t = 2"]);
     for (const d of await marksOffCurve(page)) expect(d).toBeLessThan(1);
     expect(await count(page, "circle.pending-dot")).toBe(2);
-    await follow(page, "#/25/1?knots=0,0,0,2,4,4,4&degree=x");
+    await follow(page, `#/${SLIDE["Decoupling"]}/1?knots=0,0,0,2,4,4,4&degree=x`);
     await expect
       .poll(() => page.locator(".toast").innerText())
       .toBe(
@@ -260,7 +260,7 @@ describe("Decoupling", () => {
     expect(await detail(page)).toBe("Knot vector now [0, 0, 0, 2, 2, 2, 4, 4, 4].");
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => status(page)).toBe("No insertion 3: all 2 are made.");
-    await follow(page, "#/26/3?knots=0,0,0,1,1,1,1,2,2,2&degree=3");
+    await follow(page, `#/${SLIDE["Decoupling: the insertions"]}/3?knots=0,0,0,1,1,1,1,2,2,2&degree=3`);
     await expect
       .poll(() => page.locator(".toast").innerText())
       .toBe(
@@ -320,7 +320,7 @@ describe("Decoupling", () => {
     const { page, errors } = await open(url("Decoupling: the Bézier pieces", "/3?knots=0,0,0,1,1,1&degree=3"));
     expect(await status(page)).toBe("1 Bézier piece of degree 3, on [0, 1].");
     expect(await on(page, "path.piece-curve[d]").count()).toBe(1);
-    await follow(page, "#/27/3?knots=0,0,0,1,1,1&degree=0");
+    await follow(page, `#/${SLIDE["Decoupling: the Bézier pieces"]}/3?knots=0,0,0,1,1,1&degree=0`);
     await expect
       .poll(() => page.locator(".toast").innerText())
       .toBe(

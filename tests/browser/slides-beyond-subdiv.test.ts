@@ -3,7 +3,7 @@ import { describe, expect, it } from "vitest";
 import { fixed } from "../../src/figures/fraction.js";
 import { deBoorTable, subdivide, type DeBoorCell, type Spline } from "../../src/kernel/index.js";
 import { B, B_VALUES, functionSpline } from "../../src/lecture/index.js";
-import { drag, on, SHOTS, url, useBrowser } from "./harness.js";
+import { drag, on, SHOTS, SLIDE, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 const SUB = "₀₁₂₃₄₅₆₇₈₉";
@@ -106,7 +106,7 @@ describe("de Boor's Triangular Table", () => {
       .poll(() => on(page, ".de-boor-how").innerText())
       .toMatch(/^The last column is one point: f\(2\) = p₅¹/);
     // At an end, the table is one cell: f(0) = p₁.
-    await page.evaluate(() => (location.hash = "#/29/0?t=0"));
+    await page.evaluate((h) => (location.hash = h), `#/${SLIDE["de Boor's Triangular Table"]}/0?t=0`);
     await expect.poll(() => seen(page)).toEqual([["p₁ = 0.400"]]);
     expect(errors).toEqual([]);
   });

@@ -198,11 +198,11 @@ describe("choosing a theme", () => {
   it("follows the system's dark scheme and wish for more contrast when no theme is chosen", async () => {
     const chosen: Record<string, Record<string, string>> = {};
     for (const t of ["dark", "contrast"] as const) {
-      const { page } = await open(deckUrl(`index.html?theme=${t}#/17`));
+      const { page } = await open(deckUrl(`index.html?theme=${t}#/${SLIDE["The Knot Insertion"]}`));
       chosen[t] = await colours(page);
       await page.context().close();
     }
-    const { page } = await open(deckUrl("index.html#/17"), { colorScheme: "dark" });
+    const { page } = await open(deckUrl(`index.html#/${SLIDE["The Knot Insertion"]}`), { colorScheme: "dark" });
     expect(await theme(page)).toBe(null);
     expect(await background(page)).toBe("rgb(21, 23, 28)");
     expect(await colours(page)).toEqual(chosen.dark);
@@ -211,15 +211,15 @@ describe("choosing a theme", () => {
     expect(await theme(page)).toBe("contrast");
     await page.context().close();
 
-    const more = await open(deckUrl("index.html#/17"), { contrast: "more" });
+    const more = await open(deckUrl(`index.html#/${SLIDE["The Knot Insertion"]}`), { contrast: "more" });
     expect(await theme(more.page)).toBe(null);
     expect(await colours(more.page)).toEqual(chosen.contrast);
   });
 
   it("shows the theme chosen in the presenter's window in the audience's too", async () => {
-    const audience = await open(deckUrl("index.html#/17"));
+    const audience = await open(deckUrl(`index.html#/${SLIDE["The Knot Insertion"]}`));
     const presenter = await audience.page.context().newPage();
-    await presenter.goto(deckUrl("index.html?presenter#/17"));
+    await presenter.goto(deckUrl(`index.html?presenter#/${SLIDE["The Knot Insertion"]}`));
     await presenter.waitForSelector(".deck[data-ready=true]", { state: "attached" });
     await presenter.keyboard.press("t");
     expect(await theme(presenter)).toBe("dark");
@@ -231,7 +231,9 @@ describe("choosing a theme", () => {
 
 describe("where a theme does not apply", () => {
   it("prints in the light theme, whatever the theme on screen or the system's", async () => {
-    const { page } = await open(deckUrl("index.html?theme=dark#/17"), { colorScheme: "dark" });
+    const { page } = await open(deckUrl(`index.html?theme=dark#/${SLIDE["The Knot Insertion"]}`), {
+      colorScheme: "dark",
+    });
     const dark = await background(page);
     await page.emulateMedia({ media: "print" });
     expect(await background(page)).toBe("rgb(253, 252, 248)");
@@ -306,7 +308,7 @@ describe("the back-row zoom", () => {
     await page.keyboard.press("End");
     await page.keyboard.press("Home");
     expect(await variable(page, "zoom")).toBe("1.75");
-    await page.evaluate(() => (location.hash = "#/17"));
+    await page.evaluate((h) => (location.hash = h), `#/${SLIDE["The Knot Insertion"]}`);
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     expect((await labelSize(page)) / h1).toBeCloseTo(1.75, 1);
