@@ -4,7 +4,9 @@
  * It builds the single-file deck into OUT_DIR (once per call) and saves OUT_DIR/<slide>-<step>.png,
  * at 1280x720 (or 390x844 with --phone); with --theme=dark (light, contrast, system) in that theme
  * (the address's ?theme=), with --zoom the back-row zoom (as the reader's + keys leave it, kept
- * in localStorage): <slide>-<step>-dark.png. Prints console errors it saw.
+ * in localStorage): <slide>-<step>-dark.png. On an exercise slide, --answer=TEXT types TEXT into the answer
+ * field and presses Check, and --help then opens the hint and the worked solution (<slide>-<step>-answered.png).
+ * Prints console errors it saw.
  */
 import { resolve } from "node:path";
 import { build } from "vite";
@@ -18,6 +20,8 @@ const phone = rest.includes("--phone");
 const motion = rest.includes("--motion");
 const theme = rest.find((a) => a.startsWith("--theme="))?.slice("--theme=".length) ?? null;
 const zoom = rest.find((a) => a.startsWith("--zoom="))?.slice("--zoom=".length) ?? null;
+const answer = rest.find((a) => a.startsWith("--answer="))?.slice("--answer=".length) ?? null;
+const help = rest.includes("--help");
 const targets = rest.filter((a) => !a.startsWith("--"));
 const root = resolve(import.meta.dirname, "../..");
 await build({
@@ -48,7 +52,19 @@ try {
     await page.goto(`file://${resolve(out, "single/index.html")}${query}#/${t}`);
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
-    const suffix = `${phone ? "-phone" : ""}${theme === null ? "" : `-${theme}`}${zoom === null ? "" : `-zoom${zoom}`}`;
+    if (answer !== null) {
+      const panel = page.locator("section.slide:not([hidden]) .exercise:not([hidden])");
+      await panel.locator("input").fill(answer);
+      await panel.locator(".exercise-check").click();
+      await panel.locator(".exercise-verdict:not(:empty)").waitFor();
+      if (help) {
+        await panel.locator(".exercise-hint-button").click();
+        await panel.locator(".exercise-solution-button").click();
+      }
+    }
+    const done = answer === null ? "" : "-answered";
+    const looks = `${theme === null ? "" : `-${theme}`}${zoom === null ? "" : `-zoom${zoom}`}`;
+    const suffix = `${phone ? "-phone" : ""}${looks}${done}`;
     const file = resolve(out, `${t.replace(/[/?&=,;]/g, "-").slice(0, 60)}${suffix}.png`);
     await page.screenshot({ path: file });
     console.log(file);

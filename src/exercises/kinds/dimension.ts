@@ -60,7 +60,8 @@ export const dimensionExercise: Exercise<KnotProblem, number> = {
       correct: false,
       message:
         `You have ${answer}; count the junction relations again: the knot ${formatFraction(junction.at)} has ` +
-        `multiplicity ${d}, so only derivatives 0 to ${p.degree - d} agree there: ${p.degree - d + 1} ` +
+        `multiplicity ${d}, so only ${p.degree === d ? "the values" : `derivatives 0 to ${p.degree - d}`} agree ` +
+        `there: ${p.degree - d + 1} ` +
         `relation${p.degree - d + 1 === 1 ? "" : "s"}, and it leaves ${d} free.`,
     };
   },
