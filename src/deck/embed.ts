@@ -1,4 +1,5 @@
 import type { Deck, DeckPosition } from "./deck.js";
+import { revealMessages } from "./reveal.js";
 
 /**
  * The postMessage API for a page that embeds the deck in an iframe. The host sends
@@ -12,6 +13,8 @@ import type { Deck, DeckPosition } from "./deck.js";
  * name the pages allowed to: `?origins=https://a.example,https://b.example` in the deck's
  * address, or `<meta name="bspline-origins" content="https://a.example">` in its index.html.
  * Then messages from other origins are ignored and events go to the named origins only.
+ *
+ * A host written for reveal.js may drive the deck in reveal's format too (reveal.ts).
  */
 export const METHODS = ["goTo", "step", "next", "previous", "position"] as const;
 export type Method = (typeof METHODS)[number];
@@ -76,6 +79,20 @@ export function connectEmbed(deck: Deck): void {
     }
   });
   announce({ event: "ready", ...deck.position() });
+  revealMessages(deck, {
+    accept: (e) => e.source !== null && (origins === null || origins.includes(e.origin)),
+    post(target, message, origin) {
+      const to = origin === null || origin === "null" ? null : origin;
+      for (const o of to === null ? (origins ?? ["*"]) : [to]) {
+        try {
+          ((target ?? window.parent) as Window).postMessage(message, o);
+        } catch {
+          // The host went away: nothing to tell.
+        }
+      }
+    },
+    eventsAtStart: new URLSearchParams(location.search).get("postMessageEvents") === "true",
+  });
 }
 
 /** What the deck answers to one call: { result } or { error }. */
