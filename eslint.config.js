@@ -3,7 +3,18 @@ import js from "@eslint/js";
 import tseslint from "typescript-eslint";
 
 export default tseslint.config(
-  { ignores: ["node_modules/", "dist/", "dist-single/", "dist-lib/", "test-results/", "public/", "eslint.config.js"] },
+  {
+    ignores: [
+      "node_modules/",
+      "dist/",
+      "dist-single/",
+      "dist-lib/",
+      "tests/fixtures/consumer/",
+      "test-results/",
+      "public/",
+      "eslint.config.js",
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommendedTypeChecked,
   {

@@ -150,6 +150,13 @@ export default async function setup(project: TestProject): Promise<() => Promise
     define: strictTex,
     build: { outDir: resolve(OUT, "dist"), emptyOutDir: true },
   });
+  // The figure elements beside the deck, for public/elements.html (npm run build does the same).
+  await build({
+    ...quiet,
+    mode: "lib-elements",
+    logLevel: "error",
+    build: { outDir: resolve(OUT, "dist"), emptyOutDir: false },
+  });
   await build({
     ...quiet,
     mode: "single",
