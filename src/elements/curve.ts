@@ -37,7 +37,7 @@ export class BsplineCurve extends SplineElement {
       draw: (s) => {
         shown = s.spline;
         fig.draw(s.spline);
-        strip.axis.draw(s.spline.knots, s.spline.degree);
+        strip.draw(s.spline.knots, s.spline.degree);
         const hasT = this.hasAttribute("t");
         marker.attr("visibility", hasT ? "visible" : "hidden");
         if (hasT) {

@@ -47,7 +47,7 @@ export class BsplineDecouple extends SplineElement {
             : { before: xys(before.points), after: xys(ins.spline.points), weights: ins.weights },
           0,
         );
-        strip.axis.draw(ins === null ? s.spline.knots : ins.spline.knots, s.spline.degree);
+        strip.draw(ins === null ? s.spline.knots : ins.spline.knots, s.spline.degree);
         const px = (p: readonly number[]) => `${r2(fig.frame.x(p[0]!))},${r2(fig.frame.y(p[1]!))}`;
         pieces
           .selectAll("polyline")

@@ -47,7 +47,7 @@ export class BsplineEvaluate extends SplineElement {
           ins === null ? null : { before: xys(before.points), after: xys(ins.spline.points), weights: ins.weights },
           0,
         );
-        strip.axis.draw(ins === null ? s.spline.knots : ins.spline.knots, s.spline.degree);
+        strip.draw(ins === null ? s.spline.knots : ins.spline.knots, s.spline.degree);
         const reading = s.step > run.steps.length;
         value.attr("visibility", reading ? "visible" : "hidden");
         if (reading) {

@@ -4,7 +4,8 @@
  * strip under a curve. Pure but for the strip.
  */
 import type { Box } from "../figures/constrain.js";
-import { knotAxis, type KnotAxis } from "../figures/knotAxis.js";
+import { formatFraction } from "../figures/fraction.js";
+import { knotAxis } from "../figures/knotAxis.js";
 import { knotFrame } from "../figures/knotFrame.js";
 import type { Spline } from "../kernel/index.js";
 import type { Frame } from "../figures/frame.js";
@@ -38,12 +39,19 @@ export function knotStrip(
   host: HTMLElement,
   spline: Spline,
   o: { greville: boolean },
-): { frame: Frame; axis: KnotAxis } {
+): { frame: Frame; draw(knots: readonly number[], degree: number): void } {
   const most = Math.max(...runLengths(spline.knots));
   const f = knotFrame(host, { height: 56 + most * 12 + (o.greville ? 44 : 0), layers: ["axis"] });
   f.x.domain([spline.knots[0]!, spline.knots[spline.knots.length - 1]!]);
   const axis = knotAxis(f.layer("axis"), { x: f.x, baseline: 16 + most * 12, greville: o.greville });
-  return { frame: f, axis };
+  return {
+    frame: f,
+    draw(knots, degree) {
+      axis.draw(knots, degree);
+      const list = knots.map((k) => formatFraction(k)).join(", ");
+      f.describe(`The knot vector [${list}] on an axis${o.greville ? ", with its Greville abscissae" : ""}.`);
+    },
+  };
 }
 
 function runLengths(knots: readonly number[]): number[] {

@@ -144,3 +144,40 @@ describe("the figure elements on a course page", () => {
     );
   });
 });
+
+describe("the figure elements, for every reader", () => {
+  it("have no serious or critical axe-core violation on the elements' page, in each theme", async () => {
+    const { readFileSync } = await import("node:fs");
+    const { createRequire } = await import("node:module");
+    const axeSource = readFileSync(createRequire(import.meta.url).resolve("axe-core/axe.min.js"), "utf8");
+    const { page } = await page$();
+    await page.addScriptTag({ content: axeSource });
+    const found: string[] = [];
+    for (const theme of ["light", "dark", "contrast"]) {
+      await page.evaluate((t) => {
+        // Every element but the one the page itself colours (#curve-3: its page chose a light background).
+        const all =
+          "bspline-curve, bspline-basis, bspline-insert, bspline-evaluate, bspline-decouple, bspline-dimension";
+        for (const el of document.querySelectorAll(`:is(${all}):not(#curve-3)`)) el.setAttribute("theme", t);
+      }, theme);
+      const violations = await page.evaluate(async () => {
+        const axe = (
+          window as unknown as {
+            axe: {
+              run(
+                c: unknown,
+                o: unknown,
+              ): Promise<{ violations: { id: string; impact: string | null; nodes: unknown[] }[] }>;
+            };
+          }
+        ).axe;
+        const result = await axe.run(document, { resultTypes: ["violations"] });
+        return result.violations.map(
+          (v) => `${v.impact ?? ""} ${v.id} (${v.nodes.length}) ${JSON.stringify(v.nodes).slice(0, 400)}`,
+        );
+      });
+      found.push(...violations.filter((v) => /^(serious|critical)/.test(v)).map((v) => `${theme}: ${v}`));
+    }
+    expect(found).toEqual([]);
+  });
+});
