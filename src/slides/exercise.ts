@@ -53,7 +53,10 @@ export function exerciseSlide(o: ExerciseSlideOptions): Slide {
     layout: { columns: "even", dense: true },
     build({ text, figure, set, state, linkTo, announce }) {
       const solved = progress();
-      const head = block(text, "p", { className: "exercise-head" });
+      // The problem's number and the tools that change it, on one line above the question.
+      const top = block(text, "div", { className: "exercise-top" });
+      const head = block(top, "p", { className: "exercise-head details" });
+      const tools = block(top, "div", { className: "exercise-tools" });
       const panels = o.exercises.map((e, i) =>
         exercisePanel(text, figure, e, {
           number: i + 1,
@@ -64,9 +67,8 @@ export function exerciseSlide(o: ExerciseSlideOptions): Slide {
           isSolved: () => solved.solved(e.id),
         }),
       );
-      const tools = block(text, "div", { className: "exercise-tools" });
       const again = button(tools, "New problem", "exercise-new");
-      again.title = "Draw other problems (the link changes, so it can be shared)";
+      again.title = "Draw other problems: the link changes, and gives everyone who opens it the same ones";
       again.addEventListener("click", () => {
         const now = state().seed;
         let next = now;
@@ -87,7 +89,8 @@ export function exerciseSlide(o: ExerciseSlideOptions): Slide {
           posed = seed;
         }
         const which = o.exercises.length > 1 ? `Question ${step.index + 1} of ${o.exercises.length} · ` : "";
-        head.textContent = `${which}Problem number ${seed}: its link gives everyone the same problem.`;
+        head.textContent = `${which}Problem ${seed}`;
+        head.title = "The link gives everyone who opens it this problem.";
         panels.forEach((p, i) => p.show(i === step.index));
       };
     },
@@ -103,7 +106,10 @@ interface PanelEnv {
   isSolved: () => boolean;
 }
 
-/** One exercise: its question and answer in the text column, its picture and worked solution in the figure column. */
+/**
+ * One exercise: its question, answer and verdict in the text column; its picture, the hint and the
+ * worked solution in the figure column.
+ */
 function exercisePanel(text: HTMLElement, figure: HTMLElement, e: AnyExercise, env: PanelEnv): Panel {
   const root = block(text, "div", { className: "exercise" });
   root.dataset.exercise = e.id;
@@ -142,8 +148,8 @@ function exercisePanel(text: HTMLElement, figure: HTMLElement, e: AnyExercise, e
   const hintButton = button(help, "Hint", "exercise-hint-button");
   const showMe = block(help, "a", { className: "exercise-show-me" });
   const solutionButton = button(help, "Show the solution", "exercise-solution-button");
-  const hint = block(root, "div", { className: "exercise-hint" });
   const picture = block(side, "div", { className: "exercise-figure" });
+  const hint = block(side, "div", { className: "exercise-hint" });
   const worked = block(side, "div", { className: "exercise-worked" });
   if (field !== null) field.setAttribute("aria-describedby", `${fieldId}-format`);
   format.id = `${fieldId}-format`;

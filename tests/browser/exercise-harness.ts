@@ -8,11 +8,11 @@ import { expect } from "vitest";
 import { problemFor, type AnyExercise } from "../../src/exercises/index.js";
 import { on } from "./harness.js";
 
-/** The exercise panel on screen. */
-export const panel = (page: Page) => on(page, ".exercise:not([hidden])");
+/** The exercise on screen: its panel (question, answer, verdict) and its side (picture, hint, worked solution). */
+export const panel = (page: Page) => on(page, ":is(.exercise, .exercise-side):not([hidden])");
 
 /** The verdict line under the answer. */
-export const verdict = (page: Page) => panel(page).locator(".exercise-verdict").innerText();
+export const verdict = (page: Page) => on(page, ".exercise:not([hidden]) .exercise-verdict").innerText();
 
 /** Types `text` into the answer field of the exercise on screen and presses Check; returns the verdict. */
 export async function answer(page: Page, text: string): Promise<string> {
