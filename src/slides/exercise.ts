@@ -45,13 +45,16 @@ export function exerciseSlide(o: ExerciseSlideOptions): Slide {
     pages: "",
     ...(o.part === undefined ? {} : { part: o.part }),
     exercise: o.exercises.map((e) => e.id),
-    notes: o.notes,
+    // The notes name the questions as the steps do (the presenter's list of what comes next).
+    notes: `${o.notes}\n\nThe questions, one per step: ${o.exercises.map((e, i) => `${i + 1}. ${e.name}`).join("; ")}.`,
     steps: names,
     state: {
       seed: numberCodec({ what: "the problem number (seed)", initial: 1, min: 1, max: MAX_SEED, whole: true }),
     },
     layout: { columns: "even", dense: true },
-    build({ text, figure, set, state, linkTo, announce }) {
+    build({ root, text, figure, set, state, linkTo, announce }) {
+      // A long verdict or solution scrolls in its column instead of running under the step controls.
+      root.classList.add("exercise-body");
       const solved = progress();
       // The problem's number and the tools that change it, on one line above the question.
       const top = block(text, "div", { className: "exercise-top" });
@@ -132,7 +135,8 @@ function exercisePanel(text: HTMLElement, figure: HTMLElement, e: AnyExercise, e
     field.setAttribute("autocapitalize", "off");
     field.setAttribute("inputmode", "text");
   } else {
-    block(form, "p", { className: "exercise-drag-label" }).textContent = e.answer.label;
+    // What to do, in the small type of the typed answer's format line (the same kind of words).
+    block(form, "p", { className: "exercise-drag-label details" }).textContent = e.answer.label;
   }
   const check = button(form, "Check", "exercise-check");
   check.type = "submit";
@@ -215,11 +219,14 @@ function exercisePanel(text: HTMLElement, figure: HTMLElement, e: AnyExercise, e
   });
   hintButton.addEventListener("click", () => {
     if (problem === null) return;
+    // One help at a time beside the picture: the hint, or the worked solution (which says more).
     hint.replaceChildren(prose(`Hint: ${e.hint(problem)}`, "p"));
     hint.hidden = false;
+    worked.hidden = true;
   });
   solutionButton.addEventListener("click", () => {
     worked.hidden = false;
+    hint.hidden = true;
     env.announce("The worked solution is shown beside the question.");
   });
   restart?.addEventListener("click", () => {

@@ -16,9 +16,10 @@ describe("an exercise slide", () => {
     const { page, errors } = await open(url("Exercise: Dimension", "?seed=17"));
     const p = problemFor(dimensionExercise, 17);
     expect(await readText(panel(page).locator(".exercise-question"))).toContain(knotsTex(p.knots));
-    expect(await on(page, ".exercise-head").innerText()).toMatch(/^Problem number 17:/);
+    // The slide asks more questions, one per step: the head says which one, and the seed.
+    expect(await on(page, ".exercise-head").innerText()).toMatch(/^Question 1 of \d+ · Problem 17$/);
     expect(await on(page, "section[data-exercise]").count()).toBe(0);
-    expect(await page.locator(`#slide-${EX}`).getAttribute("data-exercise")).toBe("dimension");
+    expect(await page.locator(`#slide-${EX}`).getAttribute("data-exercise")).toBe(slides[EX - 1]!.exercise!.join(" "));
     // Nothing to help with before an answer: the hint and the solution are offered after one.
     await expect.poll(() => panel(page).locator(".exercise-help").isVisible()).toBe(false);
 
@@ -30,7 +31,7 @@ describe("an exercise slide", () => {
     const right = rightAnswer(dimensionExercise, 17);
     expect(await answer(page, right)).toBe(`✓ Right. Yes: ${p.knots.length} − ${p.degree} + 1 = ${right}.`);
     expect(await panel(page).locator(".exercise-solved").innerText()).toBe("✓ Solved before (on this device)");
-    await on(page, ".exercise-solution-button").click();
+    await panel(page).locator(".exercise-solution-button").click();
     expect(await readText(on(page, ".exercise-worked:visible"))).toContain(`= ${right}`);
     expect(errors).toEqual([]);
   });
@@ -44,7 +45,10 @@ describe("an exercise slide", () => {
     // The contents say it too.
     await page.keyboard.press("o");
     const tile = page.locator(`.overview-tile[data-slide="${EX}"]`);
-    await expect.poll(() => tile.locator(".exercise-progress").innerText()).toBe("✓ 1 of 1 solved");
+    const asked = slides[EX - 1]!.exercise!.length;
+    await expect
+      .poll(() => tile.locator(".exercise-progress").innerText())
+      .toBe(`${asked === 1 ? "✓ " : ""}1 of ${asked} solved`);
     await page.keyboard.press("Escape");
     await on(page, ".exercise-clear").click();
     await expect.poll(() => panel(page).locator(".exercise-solved").isVisible()).toBe(false);
@@ -84,7 +88,8 @@ describe("an exercise slide", () => {
     await expect
       .poll(() => toast(page))
       .toBe('The problem number (seed) in this link ("abc") is not a number. The slide keeps what it showed.');
-    expect(seedOf(page)).toBe(String(seed));
+    // The deck writes the address back after the paint.
+    await expect.poll(() => seedOf(page)).toBe(String(seed));
   });
 
   it("Show me opens the lecture's slide that constructs the answer, with the problem's own data", async () => {
@@ -120,13 +125,17 @@ describe("an exercise slide", () => {
     const { page } = await open(deckUrl("index.html?print=solutions&seed=17"));
     const count = slides.filter((s) => s.exercise !== undefined).reduce((n, s) => n + s.steps.length + 1, 0);
     expect(Number(await page.locator("#print").getAttribute("data-pages"))).toBe(count);
-    const first = page.locator(".print-page").first();
+    // The first page: the slide's first question (the others are on the pages of its steps).
+    const first = page.locator(".print-page").first().locator(".exercise:not([hidden]), .exercise-side:not([hidden])");
     const p = problemFor(dimensionExercise, 17);
     expect(await readText(first.locator(".exercise-question"))).toContain(knotsTex(p.knots));
     expect(await readText(first.locator(".exercise-worked"))).toContain(`= ${dimensionExercise.solve(p)}`);
     expect(await first.locator(".exercise-print-answer").isVisible()).toBe(true);
     const problems = await open(deckUrl("index.html?print"));
-    const sheet = problems.page.locator(".print-page", { hasText: "Exercise: Dimension" }).first();
+    const sheet = problems.page
+      .locator(".print-page", { hasText: "Exercise: Dimension" })
+      .first()
+      .locator(".exercise:not([hidden]), .exercise-side:not([hidden])");
     expect(await sheet.locator(".exercise-worked").isVisible()).toBe(false);
     expect(await sheet.locator(".exercise-print-answer").innerText()).toBe("dim V(β) = ____________");
   });

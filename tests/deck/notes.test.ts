@@ -8,9 +8,11 @@ const words = (text: string) => text.split(/\s+/).filter((w) => /[\p{L}\p{N}]/u.
 
 describe("the speaker notes", () => {
   it("are written for every slide, each its own", () => {
-    // The lecture's 28 pages come first; the parts beyond it after.
+    // The lecture's 28 pages come first, each section followed by its exercises; the parts beyond it after.
     const beyond = slides.findIndex((s) => s.part !== undefined);
-    expect(beyond === -1 ? slides.length : beyond).toBe(28);
+    expect(
+      slides.slice(0, beyond === -1 ? slides.length : beyond).filter((s) => s.exercise === undefined),
+    ).toHaveLength(28);
     const seen = new Set(slides.map((s) => s.notes));
     expect(seen.size).toBe(slides.length);
   });
