@@ -120,7 +120,9 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
       linkTo: (title, step = 0, params = {}) => {
         const i = slides.findIndex((s) => s.title === title);
         if (i < 0) throw new Error(`No slide is titled "${title}".`);
-        return formatHash(i + 1, step, params);
+        const hash = formatHash(i + 1, step, params);
+        // A page that shows one slide alone links to the whole deck (opened beside it), not to a slide it refuses.
+        return options.only !== null && i + 1 !== options.only ? `${location.pathname}${hash}` : hash;
       },
       replay: () => {
         if (isCurrent() && mounted[index]?.controls?.playing() === true) go(moveTo(at, shape, at.slide, 1), true);

@@ -32,7 +32,10 @@ function printedSlide(
       view.show(step, false);
       asPrinted(body);
       // An exercise's worked solution is on its page, hidden until asked for: the solutions print shows it.
-      if (solutions) body.querySelectorAll<HTMLElement>(".exercise-worked").forEach((el) => (el.hidden = false));
+      if (solutions) {
+        section.classList.add("print-solutions");
+        body.querySelectorAll<HTMLElement>(".exercise-worked").forEach((el) => (el.hidden = false));
+      }
     },
   };
 }

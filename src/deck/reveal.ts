@@ -119,7 +119,13 @@ export function callReveal(
   const p = deck.position();
   const command = (): RevealCall => ({ result: undefined, getter: false });
   const getter = (result: unknown): RevealCall => ({ result, getter: true });
-  const goSlide = (slide: number, f: unknown) => deck.goTo(slide, stepOf(f));
+  // slide(h) to the slide on screen, without f, keeps its step (reveal.js keeps its fragments).
+  const goSlide = (slide: number, f: unknown) => {
+    if (slide === p.slide && (f === undefined || f === null)) return;
+    deck.goTo(slide, stepOf(f));
+  };
+  /** reveal.js's left/right pass the fragments first, unless asked { skipFragments: true }. */
+  const skip = (args[0] as { skipFragments?: unknown } | undefined)?.skipFragments === true;
   switch (method as RevealMethod) {
     case "slide":
       goSlide(slideOf(args[0], p), args[2]);
@@ -134,11 +140,14 @@ export function callReveal(
       return command();
     case "right":
     case "navigateRight":
-      if (p.slide < p.slideCount) deck.goTo(p.slide + 1, 0);
+      if (!skip) deck.next();
+      else if (p.slide < p.slideCount) deck.goTo(p.slide + 1, 0);
       return command();
     case "left":
     case "navigateLeft":
-      if (p.slide > 1) deck.goTo(p.slide - 1, 0);
+      // To the previous slide as reveal.js shows it, its fragments shown: its last step.
+      if (!skip) deck.previous();
+      else if (p.slide > 1) deck.goTo(p.slide - 1, Number.MAX_SAFE_INTEGER);
       return command();
     case "up":
     case "down":

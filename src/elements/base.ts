@@ -29,6 +29,9 @@ export interface Figure {
 
 export const ATTRIBUTES = ["knots", "degree", "points", "t", "step", "steps", "theme"] as const;
 
+/** The themes an element takes (without the attribute: the reader's system, light or dark). */
+const THEMES: readonly string[] = ["light", "dark", "contrast"];
+
 /** The lecture's knot vector O = [0,0,0,2,4,4,4], degree 3: what an element without attributes shows. */
 const DEFAULT = { knots: [0, 0, 0, 2, 4, 4, 4], degree: 3 };
 
@@ -62,6 +65,8 @@ export abstract class SplineElement extends HTMLElement {
   private queued = false;
   /** The element itself wrote the points attribute (after a drag): nothing to read again. */
   private writing = false;
+  /** The points attribute as the element last wrote it (after a drag); null when the page wrote it. */
+  private written: string | null = null;
 
   constructor() {
     super();
@@ -167,6 +172,10 @@ export abstract class SplineElement extends HTMLElement {
       this.message.textContent = `${message} The figure shows the last valid values.`;
       this.message.hidden = false;
     };
+    const theme = this.getAttribute("theme");
+    if (theme !== null && !THEMES.includes(theme)) {
+      return refuse(`The theme "${theme.slice(0, 20)}" is not one of the figures': light, dark or contrast.`);
+    }
     const d = this.defaults();
     const degree = readDegree(this.getAttribute("degree"), d.degree);
     if (!degree.ok) return refuse(degree.message);
@@ -178,7 +187,18 @@ export abstract class SplineElement extends HTMLElement {
     let points: number[][];
     let given = false;
     if (this.usesPoints()) {
-      const read = readPoints(this.getAttribute("points"), count);
+      const text = this.getAttribute("points");
+      if (text !== null && text !== this.written) this.written = null;
+      let read = readPoints(text, count);
+      // Points the element wrote after a drag, for the knots of then: a new knot vector that needs
+      // another number of points takes points of its own, and the attribute goes.
+      if (!read.ok && text !== null && text === this.written) {
+        this.writing = true;
+        this.removeAttribute("points");
+        this.writing = false;
+        this.written = null;
+        read = readPoints(null, count);
+      }
       if (!read.ok) return refuse(read.message);
       if (read.value !== null && read.value.some((p) => p.length !== 2)) {
         return refuse('Give each control point as two numbers x,y, for example points="0,1 2,3 4,1".');
@@ -238,7 +258,8 @@ export abstract class SplineElement extends HTMLElement {
     this.figure?.draw(this.state);
     this.caption.textContent = this.describe(this.state);
     this.writing = true;
-    this.setAttribute("points", writePoints(spline.points));
+    this.written = writePoints(spline.points);
+    this.setAttribute("points", this.written);
     this.writing = false;
     this.emit("change");
   }

@@ -36,7 +36,7 @@ const OWN = `
   border-radius: 6px;
 }
 :host([hidden]) { display: none; }
-.element { padding: 6px 8px; }
+.element { padding: 6px 8px; color: var(--fg); }
 .element svg.figure { display: block; width: 100%; height: auto; overflow: visible; }
 .element-caption { margin: 4px 0 0; font-size: 0.95em; }
 .element-message { margin: 4px 0 0; color: var(--error); font-size: 0.95em; }

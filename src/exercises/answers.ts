@@ -67,22 +67,36 @@ export type Match = "equal" | "coarse" | "different";
 
 /**
  * "equal": the same number (a decimal rounded correctly to the decimals typed, at least two, or as
- * many as the value has); "coarse": right but rounded to too few decimals; "different": wrong.
+ * many as the value has); "coarse": right but rounded to too few decimals, or its digits cut off
+ * instead of rounded; "different": wrong.
  */
 export function compare(typed: Typed, exact: number): Match {
   const scale = Math.max(1, Math.abs(exact));
   if (Math.abs(typed.value - exact) <= 1e-9 * scale) return "equal";
   if (typed.decimals === null) return "different";
   const half = 0.5 * 10 ** -typed.decimals + 1e-12 * scale;
-  if (Math.abs(typed.value - exact) > half) return "different";
+  const off = Math.abs(typed.value - exact);
+  // The value's own digits, cut off rather than rounded (1.666 for 5/3): right, but not rounded.
+  if (off > half) return off < 10 ** -typed.decimals && typed.decimals >= 2 ? "coarse" : "different";
   return typed.decimals >= 2 ? "equal" : "coarse";
 }
 
 /** The kernel's value as the student should write it: "2/3", "4", "0.1234". */
 export const written = (v: number): string => formatFraction(v);
 
-/** "0.3 is 1/3 rounded to one decimal: give it as a fraction, or with two decimals or more." */
+/**
+ * "0.3 is 1/3 rounded to one decimal: give it as a fraction, or with two decimals or more."; for
+ * digits cut off: "1.666 is 5/3 cut off after 3 decimals: round the last one (1.667), or give it as
+ * a fraction."
+ */
 export function coarseMessage(typed: Typed, exact: number): string {
+  const d = typed.decimals ?? 0;
+  if (d >= 2) {
+    return (
+      `${typed.text === "" ? String(typed.value) : typed.text} is ${written(exact)} cut off after ${d} decimals: ` +
+      `round the last one (${exact.toFixed(d)}), or give it as a fraction.`
+    );
+  }
   return (
     `${typed.text === "" ? String(typed.value) : typed.text} is ${written(exact)} rounded to ` +
     `${typed.decimals === 1 ? "one decimal" : `${typed.decimals} decimals`}: give it as a fraction, or with two ` +

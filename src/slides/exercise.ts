@@ -80,7 +80,21 @@ export function exerciseSlide(o: ExerciseSlideOptions): Slide {
         announce(`Problem number ${next}.`);
       });
       const clear = button(tools, "Clear my progress", "exercise-clear");
+      // Two clicks: the first asks, the second clears (the ask lapses after a few seconds).
+      let asking: number | null = null;
+      const settle = () => {
+        if (asking !== null) window.clearTimeout(asking);
+        asking = null;
+        clear.textContent = "Clear my progress";
+      };
       clear.addEventListener("click", () => {
+        if (asking === null) {
+          clear.textContent = "Click again to clear";
+          announce("Click again to forget every exercise solved on this device.");
+          asking = window.setTimeout(settle, 4000);
+          return;
+        }
+        settle();
         solved.clear();
         announce("Your progress is cleared: no exercise is marked solved.");
       });
@@ -185,6 +199,12 @@ function exercisePanel(text: HTMLElement, figure: HTMLElement, e: AnyExercise, e
     const target = e.showMe(problem);
     showMe.textContent = target.label;
     showMe.href = env.link(target.title, target.step, { ...target.params });
+    // Out of this page (one slide shown alone): the whole deck opens beside it.
+    if (showMe.getAttribute("href")!.startsWith("#")) showMe.removeAttribute("target");
+    else {
+      showMe.target = "_blank";
+      showMe.rel = "noopener";
+    }
     setHelp(false);
     showBadge();
   };
@@ -223,10 +243,12 @@ function exercisePanel(text: HTMLElement, figure: HTMLElement, e: AnyExercise, e
     hint.replaceChildren(prose(`Hint: ${e.hint(problem)}`, "p"));
     hint.hidden = false;
     worked.hidden = true;
+    bringIntoView(hint);
   });
   solutionButton.addEventListener("click", () => {
     worked.hidden = false;
     hint.hidden = true;
+    bringIntoView(worked);
     env.announce("The worked solution is shown beside the question.");
   });
   restart?.addEventListener("click", () => {
@@ -241,6 +263,22 @@ function exercisePanel(text: HTMLElement, figure: HTMLElement, e: AnyExercise, e
     pose,
     refresh: showBadge,
   };
+}
+
+/**
+ * Scrolls the nearest scrolling ancestor (the column, or on a phone the slide) so that `el` is in
+ * sight; never the stage or the page, which stay where they are.
+ */
+function bringIntoView(el: HTMLElement): void {
+  for (let box = el.parentElement; box !== null; box = box.parentElement) {
+    const overflow = getComputedStyle(box).overflowY;
+    if ((overflow !== "auto" && overflow !== "scroll") || box.scrollHeight <= box.clientHeight) continue;
+    const a = box.getBoundingClientRect();
+    const b = el.getBoundingClientRect();
+    if (b.bottom > a.bottom) box.scrollTop += Math.min(b.bottom - a.bottom + 8, b.top - a.top);
+    else if (b.top < a.top) box.scrollTop -= a.top - b.top;
+    return;
+  }
 }
 
 function button(parent: HTMLElement, label: string, className: string): HTMLButtonElement {

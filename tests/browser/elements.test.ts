@@ -89,6 +89,12 @@ describe("the figure elements on a course page", () => {
     await setAttr(page, "curve-2", "points", "0,0 2,3 4,0 6,3 9,1");
     await expect.poll(() => message(page, "curve-2").isVisible()).toBe(false);
     expect(await curvePath(page, "curve-2")).not.toBe(before);
+    await setAttr(page, "basis-1", "theme", "blue");
+    await expect
+      .poll(() => message(page, "basis-1").innerText())
+      .toBe(
+        `The theme "blue" is not one of the figures': light, dark or contrast. The figure shows the last valid values.`,
+      );
     await setAttr(page, "evaluate-1", "t", "9");
     await expect.poll(() => message(page, "evaluate-1").innerText()).toMatch(/t/);
     expect(await message(page, "evaluate-1").innerText()).not.toMatch(/NaN|undefined/);
@@ -119,6 +125,13 @@ describe("the figure elements on a course page", () => {
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => page.locator("#curve-1").getAttribute("points")).not.toBe(dragged);
     expect(await curvePath(page, "curve-2")).toBe(other);
+    // The page changes the knots after the drag: the element's own points for the new count, no refusal.
+    await setAttr(page, "curve-1", "knots", "0 0 0 1 2 3 4 4 4");
+    await expect
+      .poll(() => page.locator("#curve-1").evaluate((el) => (el as unknown as { value: Spline }).value.points.length))
+      .toBe(7);
+    expect(await message(page, "curve-1").isVisible()).toBe(false);
+    expect(await page.locator("#curve-1").getAttribute("points")).toBeNull();
   });
 
   it("lays out at the width of the page's flow, takes a theme, and the page's CSS cannot break it", async () => {

@@ -50,6 +50,10 @@ describe("an exercise slide", () => {
       .poll(() => tile.locator(".exercise-progress").innerText())
       .toBe(`${asked === 1 ? "✓ " : ""}1 of ${asked} solved`);
     await page.keyboard.press("Escape");
+    // Two clicks: the first asks, the second clears.
+    await on(page, ".exercise-clear").click();
+    await expect.poll(() => on(page, ".exercise-clear").innerText()).toBe("Click again to clear");
+    expect(await panel(page).locator(".exercise-solved").isVisible()).toBe(true);
     await on(page, ".exercise-clear").click();
     await expect.poll(() => panel(page).locator(".exercise-solved").isVisible()).toBe(false);
     await page.reload();
@@ -138,5 +142,23 @@ describe("an exercise slide", () => {
       .locator(".exercise:not([hidden]), .exercise-side:not([hidden])");
     expect(await sheet.locator(".exercise-worked").isVisible()).toBe(false);
     expect(await sheet.locator(".exercise-print-answer").innerText()).toBe("dim V(β) = ____________");
+  });
+
+  it("prints every worked solution whole, on its page, for several seeds", async () => {
+    for (const seed of [1, 5, 17, 100, 2024]) {
+      const { page } = await open(deckUrl(`index.html?print=solutions&seed=${seed}`));
+      // Each page's question and solution end inside the page (1280 × 720), above its footer.
+      const cut = await page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>(".print-page")].flatMap((pageEl, i) => {
+          const bottom = pageEl.getBoundingClientRect().bottom - 30;
+          const parts = [...pageEl.querySelectorAll<HTMLElement>(".exercise-worked p, .exercise-question p")].filter(
+            (el) => el.offsetParent !== null,
+          );
+          return parts.filter((el) => el.getBoundingClientRect().bottom > bottom).map(() => i + 1);
+        }),
+      );
+      expect(cut, `seed ${seed}: pages with a cut solution`).toEqual([]);
+      await page.context().close();
+    }
   });
 });

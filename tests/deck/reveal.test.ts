@@ -80,6 +80,21 @@ describe("a reveal.js call", () => {
     callReveal(deck, "prev", [], events);
     expect(deck.calls).toEqual(["goTo 3 2", "goTo 6 0", "next", "previous"]);
   });
+  it("left and right pass the steps first, as reveal.js passes fragments; with skipFragments they change slide", () => {
+    const deck = fakeDeck(at(3, 1, 4));
+    const events = { on: false };
+    callReveal(deck, "right", [], events);
+    callReveal(deck, "left", [], events);
+    callReveal(deck, "navigateRight", [{ skipFragments: true }], events);
+    callReveal(deck, "left", [{ skipFragments: true }], events);
+    expect(deck.calls).toEqual(["next", "previous", "goTo 4 0", `goTo 3 ${Number.MAX_SAFE_INTEGER}`]);
+  });
+  it("slide(h) to the slide on screen without f keeps the step", () => {
+    const deck = fakeDeck(at(3, 2, 4));
+    callReveal(deck, "slide", [2], { on: false });
+    callReveal(deck, "slide", [2, 0, 0], { on: false });
+    expect(deck.calls).toEqual(["goTo 3 1"]);
+  });
   it("answers the getters, and only those, with a result", () => {
     const deck = fakeDeck(at(4, 2, 3, 46));
     const events = { on: false };

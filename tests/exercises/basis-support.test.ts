@@ -37,7 +37,7 @@ describe("the support of a basis function", () => {
     return e.check(q, read.value);
   };
   const rule =
-    "f_i is zero outside [β_i, β_(i+D+1)], here with i = 4, D = 3: count the knots from β₁, a repeated knot each " +
+    "fᵢ is zero outside [βᵢ, βᵢ₊₄], here with i = 4, D = 3: count the knots from β₁, a repeated knot each " +
     "time (past an end, take the end knot).";
 
   it("confirms the support", () => {
@@ -60,7 +60,7 @@ describe("the support of a basis function", () => {
     for (const text of ["1 3", "2 4"]) {
       expect(check(text, short).message).toBe(
         `You have [${text.replace(" ", ", ")}]: one knot short. A basis function of degree 2 reaches over ` +
-          `D + 2 = 4 knots, repeated ones counted: ${rule.replace("i = 4, D = 3", "i = 3, D = 2")}`,
+          `D + 2 = 4 knots, repeated ones counted: ${rule.replace("₄], here with i = 4, D = 3", "₃], here with i = 3, D = 2")}`,
       );
     }
     const long = { knots: [0, 0, 1, 2, 3, 5, 5], degree: 2, i: 2 }; // [β₂, β₅] = [0, 3]

@@ -64,11 +64,10 @@ describe("which control points act at t", () => {
   it("names the typical mistakes: an index off by one, D points for D + 1, t on a knot", () => {
     expect(check(2.5, "3 4 5 6").message).toBe(
       "You have p₃ to p₆: 4 points, as many as act, but one too far to the left. Find the i with " +
-        "β_i ≤ t < β_(i+1) again, counting from β₁, a repeated knot each time: then p_(i−2) to p_(i+1) act.",
+        "βᵢ ≤ t < βᵢ₊₁ again, counting from β₁, a repeated knot each time: then pᵢ₋₂ to pᵢ₊₁ act.",
     );
     expect(check(2.5, "5 6 7").message).toBe(
-      "You have 3 points; but between two knots D + 1 = 4 points act: for β_i ≤ t < β_(i+1), the points " +
-        "p_(i−2) to p_(i+1).",
+      "You have 3 points; but between two knots D + 1 = 4 points act: for βᵢ ≤ t < βᵢ₊₁, the points " + "pᵢ₋₂ to pᵢ₊₁.",
     );
     expect(check(1, "2 3 4 5").message).toBe(
       "You have p₂ to p₅, locality's 4 points for a t just after 1. But t = 1 is a knot, and a basis function " +

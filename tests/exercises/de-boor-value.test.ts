@@ -52,7 +52,10 @@ describe("f(t) by de Boor", () => {
         "is f(t).",
     );
     expect(says(0.5, "1.59").message).toBe(
-      "Close, but 1.59 is not f(1/2) correctly rounded: a slip, or rounding too early. Keep three or four " +
+      "1.59 is f(1/2) cut off after 2 decimals: round the last one (1.60), or give it as a fraction.",
+    );
+    expect(says(0.5, "1.58").message).toBe(
+      "Close, but 1.58 is not f(1/2) correctly rounded: a slip, or rounding too early. Keep three or four " +
         "decimals in the steps (or work with fractions), and round only at the end.",
     );
     expect(says(0.5, "0.9").message).toBe(

@@ -3,6 +3,7 @@
  * it is not zero, typed as its two ends. The kernel computes it (`support`); the worked solution
  * reads it off locality the other way round: p_(i+1) acts on the spans from β_i to β_(i+D+1).
  */
+import { sub } from "../../figures/knotAxis.js";
 import { formatFraction, fractionTex } from "../../figures/fraction.js";
 import { dimension, distinctKnots, support } from "../../kernel/index.js";
 import { readTypedList, type Read } from "../answers.js";
@@ -111,7 +112,7 @@ export const basisSupportExercise: Exercise<SupportProblem, number[]> = {
       [betaAt(p.knots, i), betaAt(p.knots, i + D + 2)],
     ];
     const rule =
-      `f_i is zero outside [β_i, β_(i+D+1)], here with i = ${i}, D = ${D}: count the knots from β₁, a repeated ` +
+      `fᵢ is zero outside [βᵢ, βᵢ₊${sub(D + 1)}], here with i = ${i}, D = ${D}: count the knots from β₁, a repeated ` +
       "knot each time (past an end, take the end knot)";
     if (short.some((s) => sameEnds(answer, s))) {
       return {

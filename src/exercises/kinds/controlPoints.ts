@@ -4,6 +4,7 @@
  * function is not zero at t (`basis`); locality (β_i ≤ t < β_(i+1): p_(i−D+1) .. p_(i+1)) explains
  * it, and a knot t shows where the rule's D + 1 points and the acting ones part.
  */
+import { sub } from "../../figures/knotAxis.js";
 import { writeNumber } from "../../deck/codecs.js";
 import { fixed, formatFraction, fractionTex } from "../../figures/fraction.js";
 import { basis, dimension, multiplicity, support } from "../../kernel/index.js";
@@ -127,15 +128,15 @@ export const controlPointsExercise: Exercise<AtTProblem, number[]> = {
         message:
           `You have ${pList(given)}: ${D + 1} points, as many as act, but ` +
           `${Math.abs(shift) === 1 ? "one" : Math.abs(shift)} ` +
-          `too far to the ${shift < 0 ? "left" : "right"}. Find the i with β_i ≤ t < β_(i+1) again, counting ` +
-          `from ${betaName(1)}, a repeated knot each time: then p_(i−${D - 1}) to p_(i+1) act.`,
+          `too far to the ${shift < 0 ? "left" : "right"}. Find the i with βᵢ ≤ t < βᵢ₊₁ again, counting ` +
+          `from ${betaName(1)}, a repeated knot each time: then pᵢ₋${sub(D - 1)} to pᵢ₊₁ act.`,
       };
     } else if (consecutive && given.length === D && given.every((j) => right.includes(j))) {
       return {
         correct: false,
         message:
           `You have ${D} points; but between two knots D + 1 = ${D + 1} points act: for ` +
-          `β_i ≤ t < β_(i+1), the points p_(i−${D - 1}) to p_(i+1).`,
+          `βᵢ ≤ t < βᵢ₊₁, the points pᵢ₋${sub(D - 1)} to pᵢ₊₁.`,
       };
     }
     const extra = given.filter((j) => !right.includes(j));

@@ -89,9 +89,12 @@ export const deBoorValueExercise: Exercise<DeBoorValueProblem, Typed> = {
     }
     const wrong = (message: string) => ({ correct: false, message });
     if (match === "coarse") {
+      const d = a.decimals ?? 0;
       return wrong(
-        `${a.text} is f(${t}) rounded to ${a.decimals === 1 ? "one decimal" : `${a.decimals} decimals`}: give it ` +
-          "with two decimals or more, or as a fraction.",
+        d >= 2
+          ? `${a.text} is f(${t}) cut off after ${d} decimals: round the last one (${v.toFixed(d)}), or give it as ` +
+              "a fraction."
+          : `${a.text} is f(${t}) rounded to one decimal: give it with two decimals or more, or as a fraction.`,
       );
     }
     const first = table.columns[0]!;
@@ -187,7 +190,7 @@ export const deBoorValueExercise: Exercise<DeBoorValueProblem, Typed> = {
       yTicks: [1, 2, 3],
       breakLabels: false,
       readonly: true,
-      margin: { top, right: 16, bottom: 26, left: 40 },
+      margin: { top, right: 30, bottom: 26, left: 40 },
       layers: ["mark"],
       points: { textOf: (i) => named("p", i + 1) },
     });

@@ -210,7 +210,7 @@ export const floatingDomainExercise: Exercise<KnotProblem, readonly Typed[]> = {
       title: "End Conditions: Floating",
       step: FLOATING_DOMAIN_STEP,
       params: p.degree === 3 ? { mult: String(start) } : {},
-      label: "See it on “Floating”",
+      label: "See the rule, on its own knots, on “Floating”",
     };
   },
   figure: (host, p) =>

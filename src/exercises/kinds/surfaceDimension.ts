@@ -131,7 +131,7 @@ export const surfaceDimensionExercise: Exercise<SurfaceProblem, number> = {
     title: "Surfaces: Decoupling and Dimension",
     step: SURFACE_COUNT_STEP,
     params: {},
-    label: "See it counted on “Decoupling and Dimension”",
+    label: "See the rule, on its own net, on “Decoupling and Dimension”",
   }),
   figure(host, p) {
     for (const [name, k] of [
