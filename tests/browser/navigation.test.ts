@@ -177,7 +177,12 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.keyboard.press("o");
     await expect.poll(() => page.locator(".contents-dialog").getAttribute("open")).not.toBeNull();
     await page.keyboard.type("knot");
-    expect(await titles()).toEqual(["Knot Vector", "The Knot Insertion", "Basis Functions: any knot vector"]);
+    expect(await titles()).toEqual([
+      "Knot Vector",
+      "The Knot Insertion",
+      "Exercise: Knot Insertion",
+      "Basis Functions: any knot vector",
+    ]);
     await page.keyboard.type(" v");
     expect(await titles()).toEqual(["Knot Vector", "Basis Functions: any knot vector"]);
     await page.keyboard.press("Enter");
@@ -192,10 +197,10 @@ describe("the deck in a real browser, served from a sub-path", () => {
   it("goes to a slide by number with G, and back to the slide seen before with Go Back", async () => {
     const { page } = await open(deckUrl(`index.html#/${KV}`));
     await page.keyboard.press("g");
-    await page.keyboard.type("42");
+    await page.keyboard.type("99");
     await page.keyboard.press("Enter");
     expect(await page.locator(".goto-message").innerText()).toMatch(
-      /There is no slide "42": type a number from 1 to \d+/,
+      /There is no slide "99": type a number from 1 to \d+/,
     );
     await page.locator("#goto-number").fill("1");
     await page.keyboard.press("Enter");

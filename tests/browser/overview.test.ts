@@ -153,7 +153,12 @@ describe("the overview (O or Esc)", () => {
     await page.keyboard.press("Escape");
     await expect.poll(() => isOpen(page)).toBe(true);
     await page.keyboard.type("knot ");
-    expect(await shownTitles(page)).toEqual(["Knot Vector", "The Knot Insertion", "Basis Functions: any knot vector"]);
+    expect(await shownTitles(page)).toEqual([
+      "Knot Vector",
+      "The Knot Insertion",
+      "Exercise: Knot Insertion",
+      "Basis Functions: any knot vector",
+    ]);
     expect(await marked(page)).toEqual([KV]);
     // Left and Right edit the filter's text; Down moves to the tiles, and typing goes on in the filter.
     await page.keyboard.press("ArrowLeft");
@@ -180,12 +185,13 @@ describe("the overview (O or Esc)", () => {
     await page.keyboard.press("Enter");
     expect(await isOpen(page)).toBe(true);
     // By number, and a click anywhere on a tile (its thumbnail too) goes there.
-    await page.locator("#contents-filter").fill("12");
+    const GA = SLIDE["Greville Abscissa"];
+    await page.locator("#contents-filter").fill(String(GA));
     expect(await shownTitles(page)).toEqual(["Greville Abscissa"]);
-    const picture = (await tile(page, 12).locator(".overview-thumb").boundingBox())!;
+    const picture = (await tile(page, GA).locator(".overview-thumb").boundingBox())!;
     await page.mouse.click(picture.x + picture.width / 2, picture.y + picture.height / 3);
     await expect.poll(() => isOpen(page)).toBe(false);
-    expect(await onScreen(page)).toMatchObject({ title: "Greville Abscissa", slide: 12 });
+    expect(await onScreen(page)).toMatchObject({ title: "Greville Abscissa", slide: GA });
     expect(errors).toEqual([]);
   });
 

@@ -216,9 +216,11 @@ describe("printing", () => {
 
   it("?print=slides prints one page per slide at its last step, its fields as text and no control", async () => {
     const { page, errors } = await open(deckUrl("index.html?print=slides"));
-    expect(Number(await page.locator("#print").getAttribute("data-pages"))).toBe(slides.length);
+    // An exercise slide prints each of its questions (one per step); every other slide its last step.
+    const count = slides.reduce((n, s) => n + (s.exercise === undefined ? 1 : s.steps.length + 1), 0);
+    expect(Number(await page.locator("#print").getAttribute("data-pages"))).toBe(count);
     const pages = page.locator(".print-page");
-    expect(await pages.count()).toBe(slides.length);
+    expect(await pages.count()).toBe(count);
     const read = await pages.evaluateAll((sections) =>
       sections.map((s) => ({
         title: s.querySelector(".slide-title")?.textContent ?? "",
@@ -226,15 +228,29 @@ describe("printing", () => {
         footer: s.querySelector(".print-footer")?.textContent ?? "",
       })),
     );
-    read.forEach((p, i) => {
+    const printed = slides.flatMap((s, i) =>
+      s.exercise === undefined
+        ? [{ i, step: s.steps.length }]
+        : Array.from({ length: s.steps.length + 1 }, (_, step) => ({ i, step })),
+    );
+    read.forEach((p, j) => {
+      const { i, step } = printed[j]!;
       const spec = slides[i]!;
       const last = spec.steps.length;
       expect(p.title).toBe(spec.title);
       expect(p.later, `${spec.title}: everything of its last step is shown`).toBe(0);
-      expect(p.footer).toBe(`${i + 1} / ${slides.length}${last > 0 ? ` · its last step, ${last} of ${last}` : ""}`);
+      const where =
+        spec.exercise !== undefined
+          ? last > 0
+            ? ` · question ${step + 1} of ${last + 1}`
+            : ""
+          : last > 0
+            ? ` · its last step, ${last} of ${last}`
+            : "";
+      expect(p.footer).toBe(`${i + 1} / ${slides.length}${where}`);
     });
     // A knot field prints its knot vector and degree as text; a slider its value; a choice the one chosen.
-    const page_ = (title: string) => pages.nth(slides.findIndex((s) => s.title === title));
+    const page_ = (title: string) => pages.nth(printed.findIndex((e) => slides[e.i]!.title === title));
     const knots = (k: { knots: readonly number[] }) => `[${k.knots.join(", ")}]`;
     expect(await page_("Knot Vector").locator(".knot-editor").innerText()).toMatch(
       new RegExp(`^Knot vector\\s+${escape(knots(O))}\\s+degree D\\s+= ${O.degree}\\s*$`),
@@ -248,7 +264,7 @@ describe("printing", () => {
     await page.emulateMedia({ media: "print" });
     expect(await printedControls(page)).toEqual([]);
     const pdf = await page.pdf({ width: "1280px", height: "720px", printBackground: true, preferCSSPageSize: true });
-    expect(pdfPages(pdf)).toBe(slides.length);
+    expect(pdfPages(pdf)).toBe(count);
     for (const title of ["Knot Vector", "Defect", "Greville Abscissa"]) {
       await page_(title).screenshot({ path: `${SHOTS}/print-slides-${SLIDE[title as keyof typeof SLIDE]}.png` });
     }

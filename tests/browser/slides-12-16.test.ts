@@ -3,7 +3,7 @@ import { describe, expect, it } from "vitest";
 import { fixed, formatFraction, fractionTex } from "../../src/figures/fraction.js";
 import { checkKnots, deCasteljau, greville, type Point } from "../../src/kernel/index.js";
 import { O, O_VALUES, RECAP_POINTS, S, bezierKnots } from "../../src/lecture/index.js";
-import { drag, on, readText, url, useBrowser } from "./harness.js";
+import { drag, on, readText, url, useBrowser, SLIDE } from "./harness.js";
 
 const { open } = useBrowser();
 
@@ -35,7 +35,7 @@ describe("Greville Abscissa", () => {
     expect(await on(page, "text.tick-x").allTextContents()).toEqual([...xi, ...xi].map(formatFraction));
     expect(await on(page, ".layer-polygon .point-label").allTextContents()).toEqual(xi.map((_v, i) => `p${sub(i)}`));
     expect(await on(page, ".t-slider output").innerText()).toBe("4");
-    await expect.poll(() => page.url()).toMatch(/#\/12\/3\?n=4$/);
+    await expect.poll(() => page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["Greville Abscissa"]}/3\?n=4$`));
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -48,7 +48,7 @@ describe("Greville Abscissa", () => {
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => on(page, "path.basis").first().isVisible()).toBe(true);
     expect(await on(page, "path.basis").count()).toBe(6);
-    await expect.poll(() => page.url()).toMatch(/#\/12\/2\?n=5$/);
+    await expect.poll(() => page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["Greville Abscissa"]}/2\?n=5$`));
     expect(errors).toEqual([]);
     await page.context().close();
 
@@ -58,7 +58,7 @@ describe("Greville Abscissa", () => {
       .toBe(`The degree n in this link ("9") must be a whole number from 1 to 6.${firstVisit}`);
     expect(await on(bad.page, "path.basis").count()).toBe(4);
     expect(await on(bad.page, ".t-slider output").innerText()).toBe("3");
-    await expect.poll(() => bad.page.url()).toMatch(/#\/12\/3$/);
+    await expect.poll(() => bad.page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["Greville Abscissa"]}/3$`));
     await bad.page.goto(url("Greville Abscissa", "/3?n=2.5"));
     await expect
       .poll(() => toast(bad.page))
@@ -170,7 +170,7 @@ describe("Re-Cap", () => {
     // The deck's Reset brings the lecture's points back, and the link loses them.
     await on(fresh.page, ".slide-reset").click();
     await expect.poll(() => handleNames(fresh.page)).toEqual(RECAP_POINTS.map((p, i) => name(i, p)));
-    await expect.poll(() => fresh.page.url()).toMatch(/#\/13$/);
+    await expect.poll(() => fresh.page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["Re-Cap"]}$`));
     expect(errors).toEqual([]);
     expect(fresh.errors).toEqual([]);
     await page.context().close();
@@ -237,13 +237,17 @@ describe("The de Casteljau procedure", () => {
     expect(await on(page, "g.level.final circle").getAttribute("r")).toBe("8");
     await on(page, ".t-slider input").fill("0.5");
     await expect.poll(() => on(page, ".eval-status").innerText()).toBe(status(0.5, RECAP_POINTS, 3));
-    await expect.poll(() => page.url()).toMatch(/#\/14\/3\?t=1\/2$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["The de Casteljau procedure"]}/3\?t=1/2$`));
     await page.goto(url("The de Casteljau procedure", "/1?t=5"));
     await expect
       .poll(() => toast(page))
       .toBe(`The parameter t in this link ("5") must be a number from 0 to 1.${kept}`);
     // The refused parameter leaves the address; what is on screen stays.
-    await expect.poll(() => page.url()).toMatch(/#\/14\/1\?t=1\/2$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["The de Casteljau procedure"]}/1\?t=1/2$`));
     expect(await on(page, ".t-slider output").innerText()).toBe("1/2");
     expect(await on(page, ".eval-status").innerText()).toBe(status(0.5, RECAP_POINTS, 1));
     expect(errors).toEqual([]);
@@ -268,7 +272,9 @@ describe("The de Casteljau procedure", () => {
       await expect.poll(() => on(page, ".eval-status").innerText()).toBe(status(0.25, points, level));
       expect(await on(page, "g.level").count()).toBe(level);
     }
-    await expect.poll(() => page.url()).toMatch(/#\/14\/3\?t=1\/4&p=1,1;2,3;6,3;7,1$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["The de Casteljau procedure"]}/3\?t=1/4&p=1,1;2,3;6,3;7,1$`));
     await page.goto(url("The de Casteljau procedure", "/2?t=1/4&p=1,1;2,3"));
     await expect
       .poll(() => toast(page))
@@ -313,7 +319,9 @@ describe("The General Case", () => {
     await on(page, ".knot-example", { hasText: /^S$/ }).click();
     await expect.poll(() => on(page, "g.window").count()).toBe(4);
     expect(await on(page, ".xi-label").allTextContents()).toEqual(labels(S.knots, S.degree));
-    await expect.poll(() => page.url()).toMatch(/#\/15\/3\?knots=0,0,0,1,1,1&degree=3$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["The General Case"]}/3\?knots=0,0,0,1,1,1&degree=3$`));
     await on(page, ".knot-text").fill("0 0 0 1 1");
     const problems = checkKnots([0, 0, 0, 1, 1], 3).map((p) => p.message);
     expect(problems.length).toBeGreaterThan(0);
@@ -437,7 +445,7 @@ describe("The Control Polygon", () => {
     await expect.poll(() => on(page, "button", { hasText: "Plane curve / function" }).isVisible()).toBe(true);
     await on(page, ".slide-reset").click();
     await expect.poll(() => handleNames(page)).toEqual(valueNames(O_VALUES));
-    await expect.poll(() => page.url()).toMatch(/#\/16\/3$/);
+    await expect.poll(() => page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["The Control Polygon"]}/3$`));
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -467,7 +475,7 @@ describe("The Control Polygon", () => {
         `The control values in this link ("0,0,9,0,0") must hold numbers between -0.5 and 3.5; 9 is not.${firstVisit}`,
       );
     expect(await handleNames(bad.page)).toEqual(valueNames(O_VALUES));
-    await expect.poll(() => bad.page.url()).toMatch(/#\/16\/3$/);
+    await expect.poll(() => bad.page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["The Control Polygon"]}/3$`));
     await bad.page.goto(url("The Control Polygon", "/3?plane=1,2"));
     await expect
       .poll(() => toast(bad.page))

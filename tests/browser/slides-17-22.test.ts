@@ -184,7 +184,7 @@ describe("Pictorially", () => {
     // The engine's Reset brings the lecture's points back, and the link loses them.
     await on(page, ".slide-reset").click();
     await expect.poll(() => handles(page)).toEqual(before.map((q, i) => label(`p${i + 1}`, q)));
-    await expect.poll(() => page.url()).toMatch(/#\/18\/4$/);
+    await expect.poll(() => page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["Pictorially"]}/4$`));
     await page.context().close();
   });
 
@@ -201,7 +201,9 @@ describe("Pictorially", () => {
         'The control polygon in this link ("1,1;2,3") must have 5 points; it has 2. The slide keeps what it showed.',
       );
     expect(await handles(page)).toEqual(expected);
-    await expect.poll(() => page.url()).toMatch(/#\/18\/4\?p=1,1;2,3;4,3\.5;6,1;7,3$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["Pictorially"]}/4\?p=1,1;2,3;4,3\.5;6,1;7,3$`));
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -258,7 +260,7 @@ describe("Evaluation, the deck's centrepiece", () => {
     await marker.focus();
     for (let k = 0; k < 10; k++) await page.keyboard.press("Shift+ArrowLeft");
     await expect.poll(() => marker.getAttribute("aria-valuetext")).toBe("t = 0");
-    await expect.poll(() => page.url()).toMatch(/#\/19\/3\?t=0$/);
+    await expect.poll(() => page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["Evaluation"]}/3\?t=0$`));
     expect(await why(page)).toBe(
       "t = 0 occurs 3 times in B = [0,0,0,1,2,2,4,4,4], so it takes D − 3 = 0 insertions: " +
         "t is already a Greville abscissa.",
@@ -281,7 +283,7 @@ describe("Evaluation, the deck's centrepiece", () => {
     await expect
       .poll(() => toast(page))
       .toBe('The parameter t in this link ("9") must be a number from 0 to 4. The slide keeps what it showed.');
-    await expect.poll(() => page.url()).toMatch(/#\/19\/1\?t=1\/2$/);
+    await expect.poll(() => page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["Evaluation"]}/1\?t=1/2$`));
     // Step 1 computes Gr(A) and does not yet count the insertions; step 2 does, for the t kept.
     expect(await on(page, ".eval-why").isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");
@@ -319,7 +321,7 @@ describe("The Bézier Case", () => {
     await on(page, ".t-slider input").fill("0.8");
     await expect.poll(() => compare(page)).toBe(caption(points, 0.8, 2));
     expect(await on(page, ".t-slider output").innerText()).toBe("4/5");
-    await expect.poll(() => page.url()).toMatch(/#\/20\/2\?t=4\/5$/);
+    await expect.poll(() => page.url()).toMatch(new RegExp(String.raw`#/${SLIDE["The Bézier Case"]}/2\?t=4/5$`));
     expect(errors).toEqual([]);
     await page.context().close();
   });

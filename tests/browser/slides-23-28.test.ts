@@ -93,7 +93,9 @@ describe("Basis Functions: any knot vector", () => {
     await page.keyboard.press("ArrowRight");
     await expect.poll(sum).toBe("visible");
     await on(page, ".knot-example", { hasText: "[0,0,1,2,2]" }).click();
-    await expect.poll(() => page.url()).toMatch(/#\/24\/1\?knots=0,0,1,2,2&degree=2$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["Basis Functions: any knot vector"]}/1\?knots=0,0,1,2,2&degree=2$`));
     expect(await on(page, "path.basis").count()).toBe(4);
     expect(await figureLabel(page)).toBe(anyLabel(SMALL.knots, SMALL.degree, 4));
     await on(page, "path.basis").nth(1).dispatchEvent("mouseenter");
@@ -114,7 +116,9 @@ describe("Basis Functions: any knot vector", () => {
     await on(page, "button.slide-reset").click();
     await expect.poll(() => figureLabel(page)).toBe(anyLabel(B.knots, B.degree, 7));
     expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 2, 2, 4, 4, 4]");
-    await expect.poll(() => page.url()).toMatch(/#\/24\/1$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["Basis Functions: any knot vector"]}/1$`));
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -130,7 +134,9 @@ describe("Basis Functions: any knot vector", () => {
       .toBe(`The knot vector in this link was refused: ${refusal([0, 0, 1], 3)} The slide keeps what it showed.`);
     expect(await figureLabel(page)).toBe(anyLabel([0, 0, 0, 1, 1, 1], 3, 4));
     expect(await on(page, ".knot-text").inputValue()).toBe("[0, 0, 0, 1, 1, 1]");
-    await expect.poll(() => page.url()).toMatch(/#\/24\/1\?knots=0,0,0,1,1,1&degree=3$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["Basis Functions: any knot vector"]}/1\?knots=0,0,0,1,1,1&degree=3$`));
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -242,7 +248,9 @@ describe("Decoupling", () => {
     // Each piece's parameter interval on the knot strip, in the piece's colour.
     expect(await count(page, "line.strip-interval")).toBe(run.segments.length);
     await on(page, ".knot-example", { hasText: /^O$/ }).click();
-    await expect.poll(() => page.url()).toMatch(/#\/26\/5\?knots=0,0,0,2,4,4,4&degree=3$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["Decoupling: the insertions"]}/5\?knots=0,0,0,2,4,4,4&degree=3$`));
     expect(await status(page)).toBe(
       "Every interior knot has multiplicity 3: the polygon falls apart into 2 Bézier polygons of 4 points each.",
     );
@@ -302,7 +310,9 @@ describe("Decoupling", () => {
     expect(await on(page, "path.piece-curve[d]").count()).toBe(3);
     const typed = [0, 0, 0, 1, 2, 3, 3, 3];
     await on(page, ".knot-text").fill("0 0 0 1 2 3 3 3");
-    await expect.poll(() => page.url()).toMatch(/#\/27\/3\?knots=0,0,0,1,2,3,3,3&degree=3$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["Decoupling: the Bézier pieces"]}/3\?knots=0,0,0,1,2,3,3,3&degree=3$`));
     expect(await status(page)).toBe("3 Bézier pieces of degree 3, on [0, 1], [1, 2], [2, 3].");
     expect(await detail(page)).toMatch(
       new RegExp(`the two are ${agreement(checkPieces(splineFor({ knots: typed, degree: 3 })))}\\.$`),
@@ -328,7 +338,9 @@ describe("Decoupling", () => {
           "The slide keeps what it showed.",
       );
     expect(await status(page)).toBe("1 Bézier piece of degree 3, on [0, 1].");
-    await expect.poll(() => page.url()).toMatch(/#\/27\/3\?knots=0,0,0,1,1,1&degree=3$/);
+    await expect
+      .poll(() => page.url())
+      .toMatch(new RegExp(String.raw`#/${SLIDE["Decoupling: the Bézier pieces"]}/3\?knots=0,0,0,1,1,1&degree=3$`));
     expect(errors).toEqual([]);
     await page.context().close();
   });
