@@ -57,10 +57,11 @@ describe("the support of a basis function", () => {
     // [β₃, β₆] = [1, 4]; one knot short: [β₃, β₅] = [1, 3] or [β₄, β₆] = [2, 4] (f₂ is [0, 3], f₄ is [2, 5]).
     const short = { knots: [0, 0, 1, 2, 3, 4, 5, 5], degree: 2, i: 3 };
     expect(check("1 4", short).correct).toBe(true);
+    const shortRule = rule.replace("₄], here with i = 4, D = 3", "₃], here with i = 3, D = 2");
     for (const text of ["1 3", "2 4"]) {
       expect(check(text, short).message).toBe(
         `You have [${text.replace(" ", ", ")}]: one knot short. A basis function of degree 2 reaches over ` +
-          `D + 2 = 4 knots, repeated ones counted: ${rule.replace("₄], here with i = 4, D = 3", "₃], here with i = 3, D = 2")}`,
+          `D + 2 = 4 knots, repeated ones counted: ${shortRule}`,
       );
     }
     const long = { knots: [0, 0, 1, 2, 3, 5, 5], degree: 2, i: 2 }; // [β₂, β₅] = [0, 3]
