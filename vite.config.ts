@@ -1,9 +1,100 @@
+import { createServer, isRunnableDevEnvironment } from "vite";
 import { defineConfig, type Plugin } from "vitest/config";
 import { viteSingleFile } from "vite-plugin-singlefile";
 
 /**
+ * `virtual:slides`: the deck's slides (src/slides/index.ts), each with its code in a chunk of its
+ * own, loaded when needed (src/deck/lazySlides.ts). The build runs the slide modules once in Node
+ * to write the catalog the deck needs from the start: each slide's title, pages, part, steps and
+ * whether it can be edited, and the module that exports it. The dev server imports them all.
+ */
+function slideCatalog(): Plugin {
+  const id = "\0virtual:slides";
+  let serve = false;
+  let root = "";
+  return {
+    name: "slide-catalog",
+    configResolved(config) {
+      serve = config.command === "serve";
+      root = config.root;
+    },
+    resolveId: (source) => (source === "virtual:slides" ? id : null),
+    async load(loaded) {
+      if (loaded !== id) return null;
+      const lazy = JSON.stringify(`${root}/src/deck/lazySlides.ts`);
+      const index = `${root}/src/slides/index.ts`;
+      if (serve)
+        return (
+          `import { loadedSlide } from ${lazy};\n` +
+          `import { slides as all } from ${JSON.stringify(index)};\n` +
+          `export const slides = all.map(loadedSlide);\n`
+        );
+      const entries = await catalog(root, index);
+      for (const e of entries) this.addWatchFile(e.file);
+      // The first slide (the title) comes with the page: a first visit asks for no more code.
+      const first = entries[0]!;
+      const lines = entries.map((e, i) =>
+        i === 0
+          ? `  loadedSlide(first),`
+          : `  lazySlide(${JSON.stringify(e.info)}, () => import(${JSON.stringify(e.file)}).then((m) => m.${e.name})),`,
+      );
+      return (
+        `import { lazySlide, loadedSlide } from ${lazy};\n` +
+        `import { ${first.name} as first } from ${JSON.stringify(first.file)};\n` +
+        `export const slides = [\n${lines.join("\n")}\n];\n`
+      );
+    },
+  };
+}
+
+/** Every slide of `index` with what the deck needs of it before its code loads, and the module that exports it. */
+async function catalog(
+  root: string,
+  index: string,
+): Promise<{ info: Record<string, unknown>; file: string; name: string }[]> {
+  const server = await createServer({
+    configFile: false,
+    root,
+    logLevel: "error",
+    appType: "custom",
+    server: { middlewareMode: true, hmr: false, ws: false },
+    optimizeDeps: { noDiscovery: true, include: [] },
+  });
+  try {
+    const env = server.environments.ssr;
+    if (!isRunnableDevEnvironment(env)) throw new Error("Vite's SSR environment cannot run modules here.");
+    type Meta = Record<string, unknown> & { title: string };
+    const { slides } = await env.runner.import<{ slides: readonly Meta[] }>(index);
+    const at = new Map<unknown, number>(slides.map((s, i) => [s, i]));
+    // The module of each slide: of the modules that export it, the one that exports fewest slides.
+    const found: { file: string; name: string; count: number }[] = [];
+    for (const file of [...env.moduleGraph.idToModuleMap.keys()].filter((f) => f.startsWith(`${root}/src/`))) {
+      if (file === index) continue;
+      const exports = Object.entries(await env.runner.import<Record<string, unknown>>(file)).filter(([, v]) =>
+        at.has(v),
+      );
+      for (const [name, v] of exports) {
+        const i = at.get(v)!;
+        if (found[i] === undefined || exports.length < found[i].count) found[i] = { file, name, count: exports.length };
+      }
+    }
+    return slides.map((s, i) => {
+      // A slide no module exports by name comes with the whole list (every slide's code at once).
+      const where = found[i] ?? { file: index, name: `slides[${i}]` };
+      // All the slide says of itself but its code and its notes (they come with the code).
+      const info = Object.fromEntries(Object.entries(s).filter(([k, v]) => k !== "notes" && typeof v !== "function"));
+      return { info, file: where.file, name: where.name };
+    });
+  } finally {
+    await server.close();
+  }
+}
+
+/**
  * KaTeX's stylesheet offers every font as woff2, woff and ttf; every browser the deck supports
- * reads woff2, so the others are dropped (the single-file build would inline all three).
+ * reads woff2, so the others are dropped (the single-file build would inline all three). Its
+ * KaTeX_Main faces are dropped too: KaTeX_Main is the body font, declared in src/styles/deck.css
+ * (font-display: swap), which loads before KaTeX's stylesheet.
  */
 function katexWoff2Only(): Plugin {
   return {
@@ -12,6 +103,7 @@ function katexWoff2Only(): Plugin {
     transform(code, id) {
       if (!/katex(\.min)?\.css$/.test(id)) return null;
       return code
+        .replace(/@font-face\s*\{[^}]*font-family:\s*KaTeX_Main;[^}]*\}/g, "")
         .replace(/,\s*url\([^)]*\.woff\)\s*format\("woff"\)/g, "")
         .replace(/,\s*url\([^)]*\.ttf\)\s*format\("truetype"\)/g, "");
     },
@@ -71,14 +163,23 @@ export default defineConfig(({ mode }) =>
         base: "./",
         plugins: [
           elementsInDev(),
+          slideCatalog(),
           katexWoff2Only(),
           ...(mode === "single" ? [viteSingleFile({ removeViteModuleLoader: true })] : []),
         ],
-        build:
-          mode === "single"
+        build: {
+          ...(mode === "single"
             ? { outDir: "dist-single", assetsInlineLimit: Number.MAX_SAFE_INTEGER, cssCodeSplit: false }
             : // Every font a file, none a data: URL, so that a strict Content-Security-Policy holds (README).
-              { outDir: "dist", assetsInlineLimit: 0 },
+              { outDir: "dist", assetsInlineLimit: 0 }),
+          // The kernel and the lecture's data are pure: a module of theirs that no slide in a chunk uses
+          // stays out of that chunk (the slides import them through index.ts files).
+          rolldownOptions: {
+            treeshake: { moduleSideEffects: (id: string) => !/\/src\/(kernel|lecture)\//.test(id) },
+            // The catalog runs the slides in Node (a few seconds): no warning that a plugin took long.
+            checks: { bundlerTimings: false },
+          },
+        },
         test: {
           include: ["tests/**/*.test.ts"],
           reporters: ["default", "./tests/summary-reporter.ts"],

@@ -8,9 +8,12 @@
  *     step's tween drops (at 60 Hz), every slide with steps;
  *   - dragging: script time per pointer move (Chromium's own ScriptDuration), every slide with a
  *     point to drag;
- *   - first load of #/1 over a slow connection (150 ms round trip, 1.6 Mbit/s): first paint, text
- *     painted, the deck ready, and the JavaScript it loaded for it (gzip).
- *   npx tsx bench/deck.bench.ts [--rates 4,1] [--runs 3] [--slides 1-28]
+ *   - first load of #/1 over a slow connection (150 ms round trip, 1.6 Mbit/s), served gzipped as
+ *     a web server would: first paint, text painted, the slide painted, the deck ready, and the
+ *     JavaScript it loaded for it (gzip).
+ * Before each key press the page has had idle time, as a lecturer talks before the next key.
+ *   npx tsx bench/deck.bench.ts [--rates 4,1] [--runs 3] [--slides 1-28] [--parts slides,drag,load]
+ *     [--verbose: the first load's requests, and every slide's drag]
  * No figure here is an assertion: the bench prints, the reader compares.
  */
 import { createServer } from "node:http";
@@ -31,6 +34,10 @@ const option = (name: string, fallback: string): string => {
 const RATES = option("--rates", "4,1").split(",").map(Number);
 const RUNS = Number(option("--runs", "3"));
 const [FIRST, LAST] = option("--slides", "1-99").split("-").map(Number) as [number, number];
+/** What to measure: slides (changes and steps), drag, load; all by default. */
+const PARTS = new Set(option("--parts", "slides,drag,load").split(","));
+/** --verbose: the first load's requests, in order, with their times. */
+const VERBOSE = args.includes("--verbose");
 
 const root = resolve(import.meta.dirname, "..");
 const out = mkdtempSync(join(tmpdir(), "deck-bench-"));
@@ -51,7 +58,7 @@ const TYPES: Record<string, string> = {
   ".woff2": "font/woff2",
 };
 
-/** The built deck on a loopback port. */
+/** The built deck on a loopback port; text gzipped, as a web server sends it (fonts are compressed already). */
 async function serve(dir: string): Promise<{ origin: string; close(): void }> {
   const server = createServer((req, res) => {
     void (async () => {
@@ -59,8 +66,15 @@ async function serve(dir: string): Promise<{ origin: string; close(): void }> {
         let file = normalize(join(dir, decodeURIComponent(new URL(req.url ?? "/", "http://x").pathname)));
         if (!file.startsWith(dir)) throw new Error("outside");
         if ((await stat(file)).isDirectory()) file = join(file, "index.html");
-        res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" });
-        res.end(await readFile(file));
+        const type = TYPES[extname(file)] ?? "application/octet-stream";
+        const body = await readFile(file);
+        if (/gzip/.test(String(req.headers["accept-encoding"])) && !type.startsWith("font/")) {
+          res.writeHead(200, { "content-type": type, "content-encoding": "gzip" });
+          res.end(gzipSync(body));
+        } else {
+          res.writeHead(200, { "content-type": type });
+          res.end(body);
+        }
       } catch {
         res.writeHead(404).end();
       }
@@ -121,9 +135,23 @@ function instrument(): void {
   );
 }
 
+/**
+ * Waits until nothing moves, two frames are painted, and the page has had idle time (as a lecturer
+ * talks before the next key: what the deck does in idle time, it has done).
+ */
 async function settle(page: Page): Promise<void> {
   await page.waitForFunction(() => document.documentElement.dataset.animating !== "true", null, { timeout: 20_000 });
   await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  // Twice: work the deck does in idle time may ask for more (a slide built, then drawn).
+  for (let i = 0; i < 2; i++)
+    await page.evaluate(
+      () =>
+        new Promise((done) =>
+          typeof requestIdleCallback === "function"
+            ? requestIdleCallback(done, { timeout: 2000 })
+            : setTimeout(done, 50),
+        ),
+    );
 }
 
 async function goTo(page: Page, slide: number, step: number | "last"): Promise<void> {
@@ -180,7 +208,7 @@ async function throttled(browser: Browser, rate: number, motion: boolean) {
 async function oneRun(browser: Browser, origin: string, rate: number): Promise<Run> {
   const run: Run = { first: new Map(), revisit: new Map(), step: new Map(), dropped: new Map(), drag: new Map() };
   // Slides, first visits and revisits, with motion as in a lecture.
-  {
+  if (PARTS.has("slides")) {
     const { context, page } = await throttled(browser, rate, true);
     await page.goto(`${origin}/index.html#/${FIRST}`);
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
@@ -202,7 +230,7 @@ async function oneRun(browser: Browser, origin: string, rate: number): Promise<R
     await context.close();
   }
   // Dragging: the first point one can drag on each slide, 30 moves, script time per move.
-  {
+  if (PARTS.has("drag")) {
     const { context, page, cdp } = await throttled(browser, rate, false);
     await cdp.send("Performance.enable");
     await page.goto(`${origin}/index.html#/${FIRST}`);
@@ -234,6 +262,8 @@ async function oneRun(browser: Browser, origin: string, rate: number): Promise<R
 interface Load {
   firstPaint: number;
   textPainted: number;
+  /** The first frame painted once the deck says it is ready: the slide itself. */
+  slidePainted: number;
   ready: number;
   jsGzip: number;
 }
@@ -249,10 +279,17 @@ async function firstLoad(browser: Browser, origin: string, rate: number): Promis
     uploadThroughput: 750_000 / 8,
   });
   await page.addInitScript(() => {
+    const w = window as unknown as { __ready: number; __slidePainted: number };
     new MutationObserver((_m, o) => {
       if (document.querySelector("[data-ready=true]") !== null) {
-        (window as unknown as { __ready: number }).__ready = performance.now();
+        w.__ready = performance.now();
         o.disconnect();
+        // The frame that shows the slide: after the next animation frame, once it is painted.
+        requestAnimationFrame(() => {
+          const channel = new MessageChannel();
+          channel.port1.onmessage = () => (w.__slidePainted = performance.now());
+          channel.port2.postMessage(null);
+        });
       }
     }).observe(document, { subtree: true, attributes: true, attributeFilter: ["data-ready"] });
   });
@@ -261,20 +298,40 @@ async function firstLoad(browser: Browser, origin: string, rate: number): Promis
   await page.evaluate(() => new Promise((done) => setTimeout(done, 300)));
   const t = await page.evaluate(() => {
     const paint = (name: string) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
-    const ready = (window as unknown as { __ready: number }).__ready;
+    const { __ready: ready, __slidePainted: slidePainted } = window as unknown as {
+      __ready: number;
+      __slidePainted: number;
+    };
     const scripts = performance
       .getEntriesByType("resource")
       .filter((r) => r.name.endsWith(".js") && r.startTime <= ready)
       .map((r) => new URL(r.name).pathname);
-    return { firstPaint: paint("first-paint"), textPainted: paint("first-contentful-paint"), ready, scripts };
+    const timeline = performance
+      .getEntriesByType("resource")
+      .map((r) => `${r.startTime.toFixed(0)}-${(r as PerformanceResourceTiming).responseEnd.toFixed(0)} ms ${r.name}`);
+    return {
+      firstPaint: paint("first-paint"),
+      textPainted: paint("first-contentful-paint"),
+      ready,
+      slidePainted,
+      scripts,
+      timeline,
+    };
   });
+  if (VERBOSE) console.log([`ready ${t.ready.toFixed(0)} ms; requests:`, ...t.timeline].join("\n  "));
   let jsGzip = 0;
   for (const path of t.scripts) jsGzip += gzipSync(await readFile(join(out, path))).length;
   // Scripts inline in the page count too.
   const html = await readFile(join(out, "index.html"), "utf8");
   for (const m of html.matchAll(/<script[^>]*>([\s\S]*?)<\/script>/g)) jsGzip += gzipSync(m[1]!).length;
   await context.close();
-  return { firstPaint: t.firstPaint, textPainted: t.textPainted, ready: t.ready, jsGzip: jsGzip / 1024 };
+  return {
+    firstPaint: t.firstPaint,
+    textPainted: t.textPainted,
+    slidePainted: t.slidePainted,
+    ready: t.ready,
+    jsGzip: jsGzip / 1024,
+  };
 }
 
 async function main(): Promise<void> {
@@ -301,14 +358,23 @@ async function main(): Promise<void> {
       const step = per("step");
       const dropped = per("dropped");
       const drag = per("drag");
-      const worst = (m: Map<number, number>, n = 3) =>
+      const worst = (m: Map<number, number>, n = 3, percent = false) =>
         [...m.entries()]
           .sort((a, b) => b[1] - a[1])
           .slice(0, n)
-          .map(([s, v]) => `${s}: ${v < 1 ? `${(v * 100).toFixed(0)} %` : v.toFixed(1)}`)
+          .map(([s, v]) => `${s}: ${percent ? `${(v * 100).toFixed(0)} %` : v.toFixed(1)}`)
           .join(", ");
       const p90 = (m: Map<number, number>) => quantile([...m.values()], 0.9);
-      const load = await firstLoad(browser, server.origin, rate);
+      // The first load: each figure the median of the runs.
+      const loads: Load[] = [];
+      for (let r = 0; PARTS.has("load") && r < RUNS; r++) loads.push(await firstLoad(browser, server.origin, rate));
+      const load = {
+        firstPaint: median(loads.map((l) => l.firstPaint)),
+        textAfter: median(loads.map((l) => l.textPainted - l.firstPaint)),
+        slideAfter: median(loads.map((l) => l.slidePainted - l.firstPaint)),
+        ready: median(loads.map((l) => l.ready)),
+        jsGzip: median(loads.map((l) => l.jsGzip)),
+      };
       const rows: [string, string, string][] = [
         ["slide change, first visit: p90", ms(p90(first)), "<= 100 ms"],
         ["  median / worst (slide: ms)", `${ms(median([...first.values()]))} / ${worst(first)}`, ""],
@@ -316,10 +382,29 @@ async function main(): Promise<void> {
         ["first visit p90 / revisit p90", (p90(first) / p90(revisit)).toFixed(2), "<= 1.3"],
         ["step change: p90", ms(p90(step)), "<= 60 ms"],
         ["  worst (slide: ms)", worst(step), ""],
-        ["tween frames dropped: worst slides", dropped.size === 0 ? "-" : worst(dropped, 4), "<= 5 % on every slide"],
+        [
+          "tween frames dropped: worst slides",
+          dropped.size === 0 ? "-" : worst(dropped, 4, true),
+          "<= 5 % on every slide",
+        ],
         ["drag, script per move: worst slides (ms)", drag.size === 0 ? "-" : worst(drag, 4), "<= 4 ms on every slide"],
+        ...(VERBOSE
+          ? ([
+              ["  every slide (ms)", worst(drag, 99), ""],
+              [
+                "  first visit / revisit (slide: ms)",
+                [...first.entries()]
+                  .sort((a, b) => b[1] - (revisit.get(b[0]) ?? 0) - (a[1] - (revisit.get(a[0]) ?? 0)))
+                  .slice(0, 8)
+                  .map(([s, v]) => `${s}: ${v.toFixed(0)}/${(revisit.get(s) ?? NaN).toFixed(0)}`)
+                  .join(", "),
+                "",
+              ],
+            ] as [string, string, string][])
+          : []),
         ["first load (slow network): first paint", ms(load.firstPaint), ""],
-        ["  text painted after first paint", ms(load.textPainted - load.firstPaint), "<= 300 ms"],
+        ["  text painted after first paint", ms(load.textAfter), "<= 300 ms"],
+        ["  the slide painted after first paint", ms(load.slideAfter), ""],
         ["  ready (interactive)", ms(load.ready), "<= 1500 ms"],
         ["  JavaScript for the first slide", `${load.jsGzip.toFixed(0)} KB gzip`, "<= 80 KB"],
       ];

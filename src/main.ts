@@ -1,12 +1,11 @@
-import "katex/dist/katex.min.css";
 import "./styles/themes.css";
 import "./styles/deck.css";
 import { createDeck } from "./deck/deck.js";
-import { connectEmbed } from "./deck/embed.js";
-import { buildNotesPrint, buildPrint } from "./deck/print.js";
-import { createPresenter } from "./deck/presenter.js";
+import { afterPaint, whenIdle } from "./deck/idle.js";
 import { twoScreens } from "./deck/twoScreens.js";
-import { slides } from "./slides/index.js";
+import { loadAll } from "./deck/lazySlides.js";
+import { loadTex } from "./figures/math.js";
+import { slides } from "virtual:slides";
 
 const query = new URLSearchParams(location.search);
 const app = document.getElementById("app")!;
@@ -30,28 +29,64 @@ if (query.has("print")) {
   app.remove();
   // ?print: every step of every slide; ?print=slides: each slide at its last step; ?print=notes: each
   // slide at its last step with its speaker notes; ?print=solutions: the exercises with their worked solutions.
+  // Every page has its formulas and figures: KaTeX and every slide's code first.
   const form = query.get("print");
-  const pages =
-    form === "notes"
-      ? buildNotesPrint(printRoot, slides)
-      : buildPrint(printRoot, slides, form === "slides" || form === "solutions" ? form : "steps", query.get("seed"));
-  printRoot.dataset.pages = String(pages);
-  printRoot.dataset.ready = "true";
+  void Promise.all([import("./deck/print.js"), loadTex(), loadAll(slides)]).then(
+    ([{ buildNotesPrint, buildPrint }]) => {
+      const pages =
+        form === "notes"
+          ? buildNotesPrint(printRoot, slides)
+          : buildPrint(
+              printRoot,
+              slides,
+              form === "slides" || form === "solutions" ? form : "steps",
+              query.get("seed"),
+            );
+      printRoot.dataset.pages = String(pages);
+      printRoot.dataset.ready = "true";
+    },
+  );
 } else if (query.has("presenter") && !query.has("embed")) {
-  // The presenter view, for the lecturer's own screen (S in the deck opens it).
-  createPresenter(app, slides);
+  // The presenter view, for the lecturer's own screen (S in the deck opens it): notes and the next
+  // step have formulas, so KaTeX and every slide's code first.
+  void Promise.all([import("./deck/presenter.js"), loadTex(), loadAll(slides)]).then(([{ createPresenter }]) =>
+    createPresenter(app, slides),
+  );
 } else {
   const { only, problem } = onlyParam();
   if (only !== null && !/^#\/\d+/.test(location.hash))
     history.replaceState(null, "", `${location.pathname}${location.search}#/${only}`);
+  // The code of the slide the address names comes first (a failure shows on the slide).
+  const named = Number(/^#\/(\d+)/.exec(location.hash)?.[1] ?? only ?? 1);
+  void (slides[named - 1] ?? slides[(only ?? 1) - 1]!)
+    .load()
+    .catch(() => undefined)
+    .then(() => start(only, problem));
+}
+
+function start(only: number | null, problem: string | null): void {
   const deck = createDeck(app, slides, { embed: query.has("embed"), only });
   if (problem !== null) deck.message(problem);
-  connectEmbed(deck);
+  // In a page's iframe: the messages to and from that page (embed.ts).
+  if (window.parent !== window) void import("./deck/embed.js").then((m) => m.connectEmbed(deck));
   // The audience's window follows the presenter's (a deck embedded in a page, or one slide, stands alone).
   if (!query.has("embed") && only === null) twoScreens(deck, { role: "audience", blankOver: app });
+  // KaTeX, the other slides and the print load once the first slide is painted, in idle time, so
+  // that the next slide never waits for them (data-preloaded: all is there).
+  let print: typeof import("./deck/print.js") | null = null;
+  afterPaint(() =>
+    whenIdle(() => {
+      const next = slides[deck.position().slide] ?? null;
+      const printing = import("./deck/print.js").then((m) => (print = m));
+      void Promise.all([loadTex(), next?.load(), loadAll(slides), printing]).then(
+        () => (app.dataset.preloaded = "true"),
+      );
+    }),
+  );
   // Printing from the browser's menu prints every slide and step, not the one on screen.
   window.addEventListener("beforeprint", () => {
-    if (printRoot.dataset.ready !== "true") {
+    const { buildPrint } = print ?? {};
+    if (buildPrint !== undefined && printRoot.dataset.ready !== "true") {
       printRoot.dataset.pages = String(buildPrint(printRoot, slides));
       printRoot.dataset.ready = "true";
     }

@@ -15,6 +15,8 @@ import { slidePage } from "./slidePage.js";
 import { fitStage } from "./stage.js";
 import { stepControls, type StepControls } from "./stepControls.js";
 import { createView, formatZoom, themeName } from "./view.js";
+import { afterPaint, whenIdle } from "./idle.js";
+import { whenComplete } from "./pending.js";
 
 export interface DeckOptions {
   /** ?embed: no chrome, for an iframe. */
@@ -69,6 +71,7 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
   const listeners: ((p: DeckPosition) => void)[] = [];
   let at: Position = { slide: options.only ?? 1, step: 0 };
   let shown = false;
+  let started = false;
 
   host.classList.add("deck");
   host.classList.toggle("embed", options.embed);
@@ -187,8 +190,54 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     host.dataset.step = String(p.step);
     ink.at(`${p.slide}/${p.step}`);
     shown = true;
+    if (started) ready(m.section);
+    if (started) buildNeighbours(p.slide);
     const position_ = position();
     for (const l of listeners) l(position_);
+  }
+
+  /**
+   * The slides after and before `slide` are built in idle time, and drawn once at the step a key
+   * would show (the first, or the last of the one before), laid out unseen: going to one of them
+   * for the first time is then as quick as going back to it.
+   */
+  function buildNeighbours(slide: number): void {
+    if (options.only !== null) return;
+    for (const n of [slide + 1, slide - 1]) {
+      if (n < 1 || n > slides.length || mounted[n - 1] !== null) continue;
+      const near = () => Math.abs(at.slide - n) === 1;
+      whenIdle(() => {
+        if (!near() || mounted[n - 1] !== null) return;
+        const m = mount(n - 1);
+        const draw = () => {
+          if (!near() || !m.section.hidden) return;
+          // A slide whose code is still loading is drawn once it has come.
+          const loading = whenComplete(m.section);
+          if (loading !== null) return void loading.then(() => whenIdle(draw));
+          // Still hidden, but laid out unseen until a frame has been painted (deck.css): its figures
+          // learn their size then, as a slide shown does.
+          m.section.dataset.prerender = "";
+          try {
+            m.view.show(n < at.slide ? slides[n - 1]!.steps.length : 0, false);
+          } finally {
+            afterPaint(() => delete m.section.dataset.prerender);
+          }
+        };
+        whenIdle(draw);
+      });
+    }
+  }
+
+  /**
+   * The deck says it is ready (data-ready, tests wait for it) when what is on screen is complete:
+   * while the slide's code or KaTeX for a formula on it is loading, it says it is not.
+   */
+  function ready(section: HTMLElement): void {
+    const pending = whenComplete(section);
+    host.dataset.ready = String(pending === null);
+    void pending?.then(() => {
+      if (mounted[at.slide - 1]?.section === section) ready(section);
+    });
   }
 
   /** Makes a move: a step of this slide tweens (if asked), another slide appears at once. */
@@ -207,10 +256,14 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
 
   /** A new slide is on screen: say so, and move the focus to its title once it is painted. */
   function arrived(): void {
-    const title = slides[at.slide - 1]!.title;
-    chrome.announce(`Slide ${at.slide} of ${slides.length}: ${title}`);
-    const heading = mounted[at.slide - 1]!.section.querySelector<HTMLElement>(".slide-title")!;
-    requestAnimationFrame(() => heading.focus({ preventScroll: true }));
+    const slide = at.slide;
+    const heading = mounted[slide - 1]!.section.querySelector<HTMLElement>(".slide-title")!;
+    // Off the path from the key to the painted frame (and only if the reader is still there).
+    afterPaint(() => {
+      if (at.slide !== slide) return;
+      chrome.announce(`Slide ${slide} of ${slides.length}: ${slides[slide - 1]!.title}`);
+      heading.focus({ preventScroll: true });
+    });
   }
 
   function goBack(): void {
@@ -324,8 +377,10 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
   visit(location.hash);
   if (!shown) show(at, false);
   if (view.problem !== null) chrome.message(view.problem);
-  // The deck is on screen (tests wait for this).
-  host.dataset.ready = "true";
+  // The deck is on screen (tests wait for this), once its formulas are typeset.
+  started = true;
+  ready(mounted[at.slide - 1]!.section);
+  afterPaint(() => buildNeighbours(at.slide));
 
   return {
     goTo: (slide, step = 0) => go(moveTo(at, shape, slide, step), false),

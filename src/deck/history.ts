@@ -1,9 +1,15 @@
 /**
  * The location controller: the only part of the deck that reads or writes the address. Writes
  * are coalesced and made after the next paint, so a key press paints first; the steps of one
- * slide taken within a frame write its entry once. Addresses that the page did not write
- * itself (a link, Back, Forward, a typed hash) are handed to `onVisit`, each once.
+ * slide taken within a frame write its entry once. While a pointer is down (a drag: a new state
+ * at every pointer move), changes in place wait for it to come up, and the last state is written
+ * then: history.replaceState costs about as much as redrawing the figure, and the address shows
+ * no state the drag only passed through. While a write waits, the root element says so
+ * (data-address="pending"; tests read the address after it). Addresses that the page did not
+ * write itself (a link, Back, Forward, a typed hash) are handed to `onVisit`, each once.
  */
+import { afterPaint } from "./idle.js";
+
 export interface LocationController {
   /** Asks for the address to become `hash`, as a new history entry or in place of this one. */
   write(hash: string, history: "push" | "replace"): void;
@@ -16,11 +22,21 @@ export interface LocationController {
 export function locationController(onVisit: (hash: string) => void): LocationController {
   let pending: { hash: string; push: boolean } | null = null;
   let scheduled = false;
+  let timer: ReturnType<typeof setTimeout> | undefined;
   /** The last address this page wrote or was handed: an event for it is not a visit. */
   let known = location.hash;
+  const root = document.documentElement;
+  /** The pointers down now (a mouse button, fingers, a pen). */
+  const down = new Set<number>();
+
+  const settle = () => {
+    scheduled = false;
+    clearTimeout(timer);
+    if (root.dataset.address === "pending") root.dataset.address = "written";
+  };
 
   const flush = () => {
-    scheduled = false;
+    settle();
     if (pending === null) return;
     const { hash, push } = pending;
     pending = null;
@@ -31,10 +47,20 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
     else history.replaceState(null, "", url);
   };
 
+  /** After the frame that shows the move is painted (and soon, in a tab that does not paint). */
+  const schedule = () => {
+    scheduled = true;
+    root.dataset.address = "pending";
+    afterPaint(flush);
+    clearTimeout(timer);
+    timer = setTimeout(flush, 250);
+  };
+
   const visit = () => {
     if (location.hash === known) return;
     // The reader went somewhere: a write still pending would undo that.
     pending = null;
+    settle();
     known = location.hash;
     onVisit(location.hash);
   };
@@ -42,6 +68,23 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
   window.addEventListener("popstate", visit);
   window.addEventListener("hashchange", visit);
   window.addEventListener("pagehide", flush);
+  window.addEventListener("pointerdown", (e) => down.add(e.pointerId), { capture: true, passive: true });
+  const up = (e: PointerEvent) => {
+    down.delete(e.pointerId);
+    // The gesture is over: its last state (which may come with the next frame) is written after the paint.
+    if (down.size === 0 && pending !== null) schedule();
+  };
+  window.addEventListener("pointerup", up, { capture: true, passive: true });
+  window.addEventListener("pointercancel", up, { capture: true, passive: true });
+  // A button let go outside the window is up as soon as the pointer moves with none down, or the window loses focus.
+  window.addEventListener("pointermove", (e) => e.buttons === 0 && down.has(e.pointerId) && up(e), {
+    capture: true,
+    passive: true,
+  });
+  window.addEventListener("blur", () => {
+    down.clear();
+    if (pending !== null && !scheduled) schedule();
+  });
 
   return {
     write(hash, mode) {
@@ -49,10 +92,12 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
       if (mode === "push" && pending !== null) flush();
       pending = { hash, push: mode === "push" || (pending?.push ?? false) };
       if (scheduled) return;
-      scheduled = true;
-      // After the frame that shows the move is painted (and soon, in a tab that does not paint).
-      requestAnimationFrame(() => setTimeout(flush, 0));
-      setTimeout(flush, 250);
+      if (!pending.push && down.size > 0) {
+        // Until the pointer comes up.
+        root.dataset.address = "pending";
+        return;
+      }
+      schedule();
     },
     flush,
     current: () => pending?.hash ?? location.hash,

@@ -50,7 +50,14 @@ export function twoScreens(deck: Deck, options: TwoScreensOptions): TwoScreens {
   cover.append(words);
   options.blankOver.append(cover);
 
-  const channel = deckChannel(receive);
+  // Every window of the deck says hello when it opens, and is told the position by those open
+  // already: until one has, no other listens, and positions are not sent (a drag makes one at
+  // every pointer move). The pen's and the view's messages may come from this very window.
+  let alone = true;
+  const channel = deckChannel((m) => {
+    if (m.kind === "hello" || m.kind === "position") alone = false;
+    receive(m);
+  });
 
   function setBlank(mode: BlankMode, tell = true): void {
     if (mode === blank) return;
@@ -83,7 +90,7 @@ export function twoScreens(deck: Deck, options: TwoScreensOptions): TwoScreens {
   }
 
   deck.onAddress((hash) => {
-    if (hash === known) return;
+    if (hash === known || alone) return;
     known = hash;
     channel.post({ kind: "position", hash });
   });

@@ -18,6 +18,8 @@ export interface AxesOptions {
  */
 export function axes(g: G, o: AxesOptions): { draw(): void } {
   const group = g.append("g").attr("class", "axes");
+  /** What the axes were last drawn from: a figure redrawn at each pointer move mostly keeps its axes. */
+  let drawn = "";
   return {
     draw() {
       const [x0, x1] = o.x.range() as [number, number];
@@ -26,6 +28,9 @@ export function axes(g: G, o: AxesOptions): { draw(): void } {
       const [yBottom, yTop] = o.y.range() as [number, number];
       const xTicks = (typeof o.xTicks === "function" ? o.xTicks() : o.xTicks) ?? o.x.ticks(6);
       const yTicks = typeof o.yTicks === "number" || o.yTicks === undefined ? o.y.ticks(o.yTicks ?? 4) : o.yTicks;
+      const inputs = JSON.stringify([o.x.domain(), o.x.range(), o.y.domain(), o.y.range(), xTicks, yTicks]);
+      if (inputs === drawn) return;
+      drawn = inputs;
       group
         .selectAll("line.axis-x")
         .data([0])

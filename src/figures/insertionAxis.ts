@@ -86,9 +86,14 @@ export function insertionAxis(parent: HTMLElement, o: InsertionAxisOptions): Ins
       at[i] = Math.min(at[i]!, at[i + 1]! - (widths[i]!.width + widths[i + 1]!.width) / 2 - gap);
     nodes.forEach((t, i) => t.setAttribute("x", String(r2(at[i]!))));
   }
+  /** What the axis was last drawn from: dragging the control points redraws it with the same knots. */
+  let drawn = "";
   return {
     frame: f,
     draw(d) {
+      const inputs = JSON.stringify([d.knots, d.degree, d.before, d.after]);
+      if (inputs === drawn) return;
+      drawn = inputs;
       axis.draw(d.knots, d.degree);
       const marks = [
         ...d.before.map((x, i) => ({

@@ -84,15 +84,102 @@ export function samplePath(d: string, every = 3): XY[] | null {
   return out;
 }
 
+/**
+ * What placing labels reads of styles and paths, kept until the script that places them ends:
+ * placing a label changes its place and anchor, none of these. And what it measures of the layout,
+ * kept longer, so that a drag that moves labels at every pointer move never makes the browser lay
+ * the page out in the middle of the move: a figure's width (until a ResizeObserver says it changed,
+ * before its labels are placed again: keepPlaced), a text's length (until its words, its font or a
+ * loaded font change it).
+ */
+let measured: {
+  figures: Map<SVGSVGElement, { px: number; zoom: number; inherited: number }>;
+  fonts: Map<SVGTextElement, { size: number; font: string }>;
+  hidden: Map<Element, boolean>;
+  paths: Map<string, XY[] | null>;
+} | null = null;
+
+function measures(): NonNullable<typeof measured> {
+  if (measured === null) {
+    measured = { figures: new Map(), fonts: new Map(), hidden: new Map(), paths: new Map() };
+    queueMicrotask(() => (measured = null));
+  }
+  return measured;
+}
+
+const widths = new WeakMap<Element, number>();
+const lengths = new WeakMap<SVGTextElement, { key: string; length: number }>();
+/** Fonts loaded so far (a text measured before its font came is measured again). */
+let fontsLoaded: number | null = null;
+
+/** A figure's width in CSS pixels (its clientWidth), measured once and then told by the ResizeObserver. */
+function widthOf(svg: SVGSVGElement): number {
+  let width = widths.get(svg);
+  if (width === undefined) {
+    width = svg.clientWidth;
+    widths.set(svg, width);
+    if (typeof ResizeObserver !== "undefined") observer().observe(svg);
+  }
+  return width;
+}
+
+/** The element is visibility: hidden (placing labels changes no visibility). */
+function invisible(el: Element): boolean {
+  const hidden = measures().hidden;
+  let is = hidden.get(el);
+  if (is === undefined) {
+    is = getComputedStyle(el).visibility === "hidden";
+    hidden.set(el, is);
+  }
+  return is;
+}
+
+/** A text's font: its size in px, and all that sets its length (placing labels changes none of it). */
+function fontOf(t: SVGTextElement): { size: number; font: string } {
+  const fonts = measures().fonts;
+  let font = fonts.get(t);
+  if (font === undefined) {
+    const style = getComputedStyle(t);
+    const size = parseFloat(style.fontSize);
+    font = { size, font: [size, style.fontFamily, style.fontWeight, style.fontStyle, style.letterSpacing].join(" ") };
+    fonts.set(t, font);
+  }
+  return font;
+}
+
+const fontSize = (t: SVGTextElement): number => fontOf(t).size;
+
+/** A text's length (getComputedTextLength) in its font now. */
+function textLength(t: SVGTextElement): number {
+  if (fontsLoaded === null) {
+    fontsLoaded = 0;
+    document.fonts?.addEventListener("loadingdone", () => fontsLoaded!++);
+  }
+  const key = `${fontsLoaded} ${fontOf(t).font} ${t.textContent ?? ""}`;
+  const known = lengths.get(t);
+  if (known !== undefined && known.key === key) return known.length;
+  const length = t.getComputedTextLength();
+  lengths.set(t, { key, length });
+  return length;
+}
+
 /** The figure's label size in its own units, now: label px times units per px (as `--u` will be) times zoom. */
 function emOf(svg: SVGSVGElement, text: SVGTextElement): number {
-  const width = svg.clientWidth;
+  const figures = measures().figures;
+  let figure = figures.get(svg);
+  if (figure === undefined) {
+    const style = getComputedStyle(svg);
+    figure = {
+      px: parseFloat(style.getPropertyValue("--text-label")) || 16.9,
+      zoom: parseFloat(style.getPropertyValue("--zoom")) || 1,
+      inherited: parseFloat(style.fontSize),
+    };
+    figures.set(svg, figure);
+  }
+  const { px, zoom, inherited } = figure;
+  const width = widthOf(svg);
   const units = width > 0 ? svg.viewBox.baseVal.width / width : Number(svg.style.getPropertyValue("--u")) || 1;
-  const style = getComputedStyle(svg);
-  const px = parseFloat(style.getPropertyValue("--text-label")) || 16.9;
-  const zoom = parseFloat(style.getPropertyValue("--zoom")) || 1;
-  const own = parseFloat(getComputedStyle(text).fontSize);
-  const inherited = parseFloat(style.fontSize);
+  const own = fontSize(text);
   // The text's own size relative to the figure's (1em in every label class).
   const ratio = own > 0 && inherited > 0 ? own / inherited : 1;
   return px * units * zoom * ratio;
@@ -106,8 +193,8 @@ export function textWidth(t: SVGTextElement): { width: number; em: number } | nu
   const svg = t.ownerSVGElement;
   if (svg === null || typeof t.getComputedTextLength !== "function") return null;
   const em = emOf(svg, t);
-  const own = parseFloat(getComputedStyle(t).fontSize) || em;
-  const width = t.getComputedTextLength() * (em / own);
+  const own = fontSize(t) || em;
+  const width = textLength(t) * (em / own);
   return width > 0 ? { width, em } : null;
 }
 
@@ -115,8 +202,8 @@ export function textWidth(t: SVGTextElement): { width: number; em: number } | nu
 function textBox(t: SVGTextElement): Box | null {
   if (t.textContent === null || t.textContent.trim() === "" || t.ownerSVGElement === null) return null;
   const em = emOf(t.ownerSVGElement, t);
-  const own = parseFloat(getComputedStyle(t).fontSize) || em;
-  const width = t.getComputedTextLength() * (em / own);
+  const own = fontSize(t) || em;
+  const width = textLength(t) * (em / own);
   // An offset in em (as labels placed next to something are) or in units.
   const offset = (name: "dx" | "dy") => {
     const v = t.getAttribute(name) ?? "0";
@@ -141,7 +228,10 @@ function obstacles(
   const curve: XY[] = [];
   for (const path of svg.querySelectorAll<SVGPathElement>("path.curve, path.piece")) {
     if (path.closest(".layer-hidden") !== null) continue;
-    const sampled = samplePath(path.getAttribute("d") ?? "");
+    const d = path.getAttribute("d") ?? "";
+    const paths = measures().paths;
+    const sampled = paths.has(d) ? paths.get(d)! : samplePath(d);
+    paths.set(d, sampled);
     if (sampled !== null) {
       curve.push(...sampled);
       continue;
@@ -165,7 +255,7 @@ function obstacles(
   }
   const lines: [XY, XY][] = [];
   for (const l of svg.querySelectorAll<SVGPolylineElement>("polyline")) {
-    if (l.closest(".layer-hidden") !== null || getComputedStyle(l).visibility === "hidden") continue;
+    if (l.closest(".layer-hidden") !== null || invisible(l)) continue;
     const pts = (l.getAttribute("points") ?? "")
       .trim()
       .split(/\s+/)
@@ -188,6 +278,9 @@ const meets = (a: Box, b: Box) => a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b
 
 /** Whether the segment pq crosses the box (sampled: fine for the short edges of a polygon). */
 function crosses(b: Box, p: XY, q: XY): boolean {
+  // A segment whose own box misses the box has no sample in it.
+  if (Math.max(p[0], q[0]) < b.x0 || Math.min(p[0], q[0]) > b.x1) return false;
+  if (Math.max(p[1], q[1]) < b.y0 || Math.min(p[1], q[1]) > b.y1) return false;
   const n = Math.max(2, Math.ceil(Math.hypot(q[0] - p[0], q[1] - p[1]) / 3));
   for (let i = 0; i <= n; i++)
     if (inside(b, [p[0] + ((q[0] - p[0]) * i) / n, p[1] + ((q[1] - p[1]) * i) / n])) return true;
@@ -217,13 +310,18 @@ export interface LabelSpotOptions {
 export function placeLabel(label: SVGTextElement, at: XY, o: LabelSpotOptions): void {
   const { prefer, clear, skip = () => false, points = [] } = o;
   const svg = label.ownerSVGElement;
-  label.setAttribute("text-anchor", "middle");
-  label.setAttribute("dominant-baseline", "central");
+  // Only what changes is written: a style attribute written, even unchanged, makes the next
+  // measurement work out the styles again.
+  const attr = (name: string, value: string) => {
+    if (label.getAttribute(name) !== value) label.setAttribute(name, value);
+  };
+  attr("text-anchor", "middle");
+  attr("dominant-baseline", "central");
   label.removeAttribute("dx");
   label.removeAttribute("dy");
   const set = (c: XY) => {
-    label.setAttribute("x", String(r2(c[0])));
-    label.setAttribute("y", String(r2(c[1])));
+    attr("x", String(r2(c[0])));
+    attr("y", String(r2(c[1])));
   };
   const angle0 = Math.atan2(prefer[1], prefer[0]);
   const fallback: XY = [at[0] + prefer[0] * (clear + 12), at[1] + prefer[1] * (clear + 12)];
@@ -232,8 +330,8 @@ export function placeLabel(label: SVGTextElement, at: XY, o: LabelSpotOptions): 
     return;
   }
   const em = emOf(svg, label);
-  const own = parseFloat(getComputedStyle(label).fontSize) || em;
-  const w = label.getComputedTextLength() * (em / own);
+  const own = fontSize(label) || em;
+  const w = textLength(label) * (em / own);
   const h = 1.2 * em;
   if (!(w > 0)) {
     set(fallback);
@@ -289,6 +387,20 @@ const jobs = new WeakMap<SVGSVGElement, Map<string, () => void>>();
 let resized: ResizeObserver | undefined;
 const widthSeen = new WeakMap<Element, number>();
 
+/** The one ResizeObserver of figures: it keeps their widths (widthOf), then places their labels again. */
+function observer(): ResizeObserver {
+  resized ??= new ResizeObserver((entries) => {
+    for (const e of entries) {
+      widths.set(e.target, e.target.clientWidth);
+      const w = e.contentRect.width;
+      if (w === 0 || widthSeen.get(e.target) === w) continue;
+      widthSeen.set(e.target, w);
+      for (const job of jobs.get(e.target as SVGSVGElement)?.values() ?? []) job();
+    }
+  });
+  return resized;
+}
+
 /**
  * Runs `place` (which places some labels of the figure) now, and again whenever the figure's width
  * changes: a label's size in the figure's units changes with it (a phone turned, a window resized,
@@ -302,15 +414,7 @@ export function keepPlaced(svg: SVGSVGElement | null, key: string, place: () => 
   if (mine === undefined) {
     mine = new Map();
     jobs.set(svg, mine);
-    resized ??= new ResizeObserver((entries) => {
-      for (const e of entries) {
-        const w = e.contentRect.width;
-        if (w === 0 || widthSeen.get(e.target) === w) continue;
-        widthSeen.set(e.target, w);
-        for (const job of jobs.get(e.target as SVGSVGElement)?.values() ?? []) job();
-      }
-    });
-    resized.observe(svg);
+    observer().observe(svg);
   }
   mine.set(key, place);
 }

@@ -5,7 +5,7 @@ import { r2 } from "../figures/frame.js";
 import { functionFigure, type FunctionFigure } from "../figures/functionFigure.js";
 import { sub } from "../figures/knotAxis.js";
 import { overGreville } from "../figures/xy.js";
-import { tex } from "../figures/math.js";
+import { setMarkup, tex } from "../figures/math.js";
 import {
   countDimension,
   evaluateMany,
@@ -153,13 +153,17 @@ export const smallExample = defineSlide({
       const lhs = (r: Relation, x: number[]) => r.coefficients.reduce((acc, c, j) => acc + c * x[j]!, 0);
       // Three decimals, after snapping float noise: the two sides of a relation print alike, and never "-0.000".
       const n = (x: number) => fixed(x, 3);
-      const reads = (r: Relation) => `${tex(relationTex(r))} reads ${n(lhs(r, a))} = ${n(lhs(r, b))}`;
-      const coefficients = `Now ${tex(`a = (${a.map(n).join(", ")})`)} and ${tex(`b = (${b.map(n).join(", ")})`)}`;
-      live.innerHTML = step.from("Relation (ii): the values agree at 1")
-        ? `${coefficients}: ${reads(slope)}, and ${reads(value)}.`
-        : step.from("Relation (i): the slopes agree at 1")
-          ? `${coefficients}: ${reads(slope)}.`
-          : `${coefficients}.`;
+      // In parts: a drag sets again only those whose numbers changed (setMarkup).
+      const reads = (r: Relation) => [tex(relationTex(r)), ` reads ${n(lhs(r, a))} = ${n(lhs(r, b))}`];
+      const coefficients = ["Now ", tex(`a = (${a.map(n).join(", ")})`), " and ", tex(`b = (${b.map(n).join(", ")})`)];
+      setMarkup(
+        live,
+        ...(step.from("Relation (ii): the values agree at 1")
+          ? [...coefficients, ": ", ...reads(slope), ", and ", ...reads(value), "."]
+          : step.from("Relation (i): the slopes agree at 1")
+            ? [...coefficients, ": ", ...reads(slope), "."]
+            : [...coefficients, "."]),
+      );
       caption.textContent = step.from("dim V = 6 − 2 = 4")
         ? `A member of V: drag its ${count.dimension} free parameters (the control values). The two quadratics ` +
           "stay joined, with equal slope, at 1."

@@ -55,6 +55,10 @@ export function useBrowser(): {
       page.on("pageerror", (e) => errors.push(String(e)));
       await page.goto(url);
       await page.waitForSelector(ready, { state: "attached" });
+      // The deck loads the other slides and KaTeX after its first paint (data-preloaded): a test waits
+      // for them as a reader who looks at the first slide for a moment would (lazy.test.ts does not).
+      if (options.ready === undefined)
+        await page.waitForFunction(() => document.querySelector("#app.deck:not([data-preloaded=true])") === null);
       return { page, errors };
     },
   };
@@ -184,7 +188,8 @@ export async function readText(locator: import("playwright-core").Locator): Prom
 
 /** Elements of the visible slide. */
 export const on = (page: Page, selector: string, options?: { hasText?: string | RegExp }) =>
-  page.locator(`section.slide:not([hidden]) ${selector}`, options);
+  // :is(), so that every selector of a list ("a, b") is looked for in the visible slide only.
+  page.locator(`section.slide:not([hidden]) :is(${selector})`, options);
 
 /** The deck's address of a slide by its title, with a step and edits after it ("/3?t=1"). */
 export const url = (title: keyof typeof SLIDE, rest = ""): string => deckUrl(`index.html#/${SLIDE[title]}${rest}`);
@@ -200,10 +205,12 @@ export async function drag(page: Page, selector: string, i: number, dx: number, 
 }
 
 /**
- * Waits until the address stops changing: the deck writes it after the paint, so right after a
- * gesture it may still show an earlier move (two frames with no change).
+ * Waits until the address stops changing: the deck writes it after the paint, and during a drag at
+ * most every 200 ms, so right after a gesture it may still show an earlier move (it says when a
+ * write waits; then two frames with no change).
  */
 export async function settledAddress(page: Page): Promise<string> {
+  await page.waitForFunction(() => document.documentElement.dataset.address !== "pending");
   for (;;) {
     const was = page.url();
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
