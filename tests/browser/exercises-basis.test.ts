@@ -5,7 +5,6 @@
  * is the exercise's own message for that answer), then right; Show me opens the lecture's slide,
  * and that slide shows the same answer for the problem's own data.
  */
-import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
 import {
   basisSupportExercise,
@@ -13,47 +12,13 @@ import {
   bezierPointsExercise,
   controlPointsExercise,
   problemFor,
-  seeded,
-  type AnyExercise,
 } from "../../src/exercises/index.js";
 import { knotsTex } from "../../src/exercises/problems.js";
 import { formatFraction } from "../../src/figures/fraction.js";
-import { answer, panel, rightAnswer, wrongAnswer } from "./exercise-harness.js";
-import { on, onScreen, readText, url, useBrowser } from "./harness.js";
+import { answer, expected, followShowMe, panel, side, wrongThenRight } from "./exercise-harness.js";
+import { on, readText, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
-
-/** The verdict the exercise gives to `text` typed for seed's problem. */
-function expected(e: AnyExercise, seed: number, text: string): string {
-  if (e.answer.type !== "typed") throw new Error("typed");
-  const read = e.answer.read(text);
-  if (!read.ok) return read.message;
-  const v = e.check(problemFor(e, seed), read.value);
-  return `${v.correct ? "✓ Right." : "✗ Not yet."} ${v.message}`;
-}
-
-/** Answers wrong (perturbed) and then right, reading each verdict. */
-async function wrongThenRight(page: Page, e: AnyExercise, seed: number): Promise<void> {
-  const wrong = wrongAnswer(e, seed, seeded(seed, "browser"));
-  const said = await answer(page, wrong);
-  expect(said).toBe(expected(e, seed, wrong));
-  expect(said).toMatch(/^✗ Not yet\. /);
-  expect(await panel(page).locator(".exercise-help").isVisible()).toBe(true);
-  const right = rightAnswer(e, seed);
-  expect(await answer(page, right)).toBe(expected(e, seed, right));
-  expect(await answer(page, right)).toMatch(/^✓ Right\. Yes: /);
-  expect(await panel(page).locator(".exercise-solved").innerText()).toBe("✓ Solved before (on this device)");
-}
-
-/** Follows Show me: the lecture's slide, at the exercise's step. */
-async function followShowMe(page: Page, e: AnyExercise, seed: number): Promise<void> {
-  const target = e.showMe(problemFor(e, seed));
-  await panel(page).locator(".exercise-show-me").click();
-  await expect.poll(async () => (await onScreen(page)).title).toBe(target.title);
-  expect((await onScreen(page)).step).toBe(target.step);
-}
-
-const side = (page: Page) => on(page, ".exercise-side:not([hidden])");
 
 describe("the exercises on locality, basis functions and decoupling", () => {
   it("which points act at t: off a knot and on one; Properties shows the same points at that t", async () => {

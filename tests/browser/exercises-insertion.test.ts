@@ -19,21 +19,12 @@ import {
   type AnyExercise,
 } from "../../src/exercises/index.js";
 import { B } from "../../src/lecture/index.js";
-import { answer, checkPlaced, panel, rightAnswer, verdict, wrongAnswer } from "./exercise-harness.js";
+import { answer, checkPlaced, expected, panel, rightAnswer, verdict, wrongAnswer } from "./exercise-harness.js";
 import { on, onScreen, readText, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 /** The picture beside the exercise on screen. */
 const side = (page: Page, selector: string) => on(page, `.exercise-side:not([hidden]) ${selector}`);
-
-/** The verdict the exercise gives to `text` typed for seed's problem. */
-function expected(e: AnyExercise, seed: number, text: string): string {
-  if (e.answer.type !== "typed") throw new Error("typed");
-  const read = e.answer.read(text);
-  if (!read.ok) return read.message;
-  const v = e.check(problemFor(e, seed), read.value);
-  return `${v.correct ? "✓ Right." : "✗ Not yet."} ${v.message}`;
-}
 
 /** Answers wrong (perturbed), opens the hint, then answers right and opens the worked solution. */
 async function wrongThenRight(page: Page, e: AnyExercise, seed: number, hint: RegExp): Promise<void> {

@@ -11,44 +11,17 @@ import {
   grevilleExercise,
   knotVectorExercise,
   problemFor,
-  seeded,
   type AnyExercise,
 } from "../../src/exercises/index.js";
 import { knotsTex } from "../../src/exercises/problems.js";
-import { answer, panel, rightAnswer, wrongAnswer } from "./exercise-harness.js";
-import { on, onScreen, readText, url, useBrowser } from "./harness.js";
+import { answer, expected, followShowMe, panel, wrongThenRight } from "./exercise-harness.js";
+import { on, readText, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 
-/** The verdict the exercise gives to `text` typed for seed's problem. */
-function expected(e: AnyExercise, seed: number, text: string): string {
-  if (e.answer.type !== "typed") throw new Error("typed");
-  const read = e.answer.read(text);
-  if (!read.ok) return read.message;
-  const v = e.check(problemFor(e, seed), read.value);
-  return `${v.correct ? "✓ Right." : "✗ Not yet."} ${v.message}`;
-}
-
-/** Answers wrong (perturbed) and then right, reading each verdict; returns the wrong verdict. */
-async function wrongThenRight(page: Page, e: AnyExercise, seed: number): Promise<string> {
-  const wrong = wrongAnswer(e, seed, seeded(seed, "browser"));
-  const said = await answer(page, wrong);
-  expect(said).toBe(expected(e, seed, wrong));
-  expect(said).toMatch(/^✗ Not yet\. /);
-  expect(await panel(page).locator(".exercise-help").isVisible()).toBe(true);
-  const right = rightAnswer(e, seed);
-  expect(await answer(page, right)).toBe(expected(e, seed, right));
-  expect(await answer(page, right)).toMatch(/^✓ Right\. Yes: /);
-  expect(await panel(page).locator(".exercise-solved").innerText()).toBe("✓ Solved before (on this device)");
-  return said;
-}
-
 /** Follows Show me and checks that the slide shows the exercise's knot vector at its step. */
-async function followShowMe(page: Page, e: AnyExercise, seed: number, knots: readonly number[]): Promise<void> {
-  const target = e.showMe(problemFor(e, seed));
-  await panel(page).locator(".exercise-show-me").click();
-  await expect.poll(async () => (await onScreen(page)).title).toBe(target.title);
-  expect((await onScreen(page)).step).toBe(target.step);
+async function followShowMeKnots(page: Page, e: AnyExercise, seed: number, knots: readonly number[]): Promise<void> {
+  await followShowMe(page, e, seed);
   expect(await on(page, ".knot-text").inputValue()).toBe(`[${knots.map(String).join(", ")}]`);
 }
 
@@ -74,7 +47,7 @@ describe("the exercises on knot vectors", () => {
           `start: in the lecture each end occurs D = ${p.degree} times, not D + 1.`,
       );
       expect(await answer(page, "0 0 x")).toBe('Entry 3 ("x") is not a number.');
-      await followShowMe(page, e, seed, right);
+      await followShowMeKnots(page, e, seed, right);
       expect(errors).toEqual([]);
     }
   });
@@ -101,7 +74,7 @@ describe("the exercises on knot vectors", () => {
     expect(await answer(page, "smooth")).toBe('"smooth" is not a continuity: type the k of Cᵏ, such as 1 or C1.');
     await panel(page).locator(".exercise-hint-button").click();
     expect(await readText(panel(page).locator(".exercise-hint"))).toMatch(/^Hint: Count how often/);
-    await followShowMe(page, e, seed, p.knots);
+    await followShowMeKnots(page, e, seed, p.knots);
     expect(errors).toEqual([]);
   });
 
@@ -130,7 +103,7 @@ describe("the exercises on knot vectors", () => {
     expect(await answer(page, decimals.join(", "))).toMatch(/^✓ Right\./);
     await on(page, ".exercise-solution-button").click();
     expect(await readText(on(page, ".exercise-worked:visible"))).toContain(`Gr(\\beta) = \\{`);
-    await followShowMe(page, e, seed, p.knots);
+    await followShowMeKnots(page, e, seed, p.knots);
     expect(errors).toEqual([]);
   });
 });
