@@ -23,8 +23,11 @@ export interface ElementState {
 }
 
 export interface Figure {
-  /** Draws the figure at `step` (the state's own step), without building it again. */
-  draw(state: ElementState): void;
+  /**
+   * Draws the figure at `step` (the state's own step), without building it again; `moved` is the
+   * control point a drag just moved (the rest is as drawn last), for a figure that redraws only what it moves.
+   */
+  draw(state: ElementState, moved?: number): void;
 }
 
 export const ATTRIBUTES = ["knots", "degree", "points", "t", "step", "steps", "theme"] as const;
@@ -249,13 +252,18 @@ export abstract class SplineElement extends HTMLElement {
     if (before !== null && before.step !== next.step) this.emit("stepchange");
   }
 
-  /** A point was dragged: the state changes, the attribute follows (without being read again), `change` is sent. */
-  protected moved(points: readonly (readonly number[])[]): void {
+  /**
+   * Control point i was dragged to `to`: the state changes (the same knots array, so the curve
+   * redraws only the spans the point acts on), the attribute follows (without being read again),
+   * `change` is sent.
+   */
+  protected movePoint(i: number, to: readonly number[]): void {
     if (this.state === null) return;
-    const spline = { ...this.state.spline, points: points.map((p) => [...p]) };
+    const points = this.state.spline.points.map((p, k) => (k === i ? [...to] : p));
+    const spline = { ...this.state.spline, points };
     this.state = { ...this.state, spline, given: true };
     this.builtFor = this.shapeOf(this.state);
-    this.figure?.draw(this.state);
+    this.figure?.draw(this.state, i);
     this.caption.textContent = this.describe(this.state);
     this.writing = true;
     this.written = writePoints(spline.points);

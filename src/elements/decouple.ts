@@ -8,10 +8,8 @@ import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { pieceColour, pieceDash } from "../figures/palette.js";
-import { planeFigure } from "../figures/planeFigure.js";
-import { xys, type XY } from "../figures/xy.js";
 import { SplineElement, type ElementState, type Figure } from "./base.js";
-import { HEIGHT, knotStrip, planeBox, SUB, WIDTH } from "./plane.js";
+import { curveFigure, insertionStep, knotStrip } from "./plane.js";
 
 export class BsplineDecouple extends SplineElement {
   protected stepNames(spline: Spline): readonly string[] {
@@ -19,35 +17,18 @@ export class BsplineDecouple extends SplineElement {
     return [...d.steps.map((s) => `Insert ${formatFraction(s.t)}`), "The Bézier pieces"];
   }
   protected build(host: HTMLElement, state: ElementState): Figure {
-    let shown: Spline = state.spline;
-    const fig = planeFigure(host, {
-      width: WIDTH,
-      height: HEIGHT,
-      box: planeBox(state.spline.points),
-      over: ["insertion", "pieces"],
-      name: (i) => `p${SUB(i + 1)}`,
-      points: { textOf: (i) => `p${SUB(i + 1)}` },
-      onMove: (i, to: XY) => this.moved(shown.points.map((p, k) => (k === i ? [...to] : [...p]))),
-    });
+    const fig = curveFigure(host, state.spline, ["insertion", "pieces"], (i, to) => this.movePoint(i, to));
     const layer = insertionLayer(fig.frame.layer("insertion"), { x: fig.frame.x, y: fig.frame.y, labels: false });
     const pieces = fig.frame.layer("pieces");
     const strip = knotStrip(host, state.spline, { greville: false });
     return {
-      draw: (s) => {
-        shown = s.spline;
+      draw: (s, moved) => {
         const d: Decoupling = decouple(s.spline);
-        fig.draw(s.spline);
+        fig.redraw(s.spline, moved);
         const k = Math.min(s.step, d.steps.length);
-        const ins = k > 0 ? d.steps[k - 1]! : null;
-        const before = k > 1 ? d.steps[k - 2]!.spline : s.spline;
         const last = s.step > d.steps.length;
-        layer.draw(
-          ins === null || last
-            ? null
-            : { before: xys(before.points), after: xys(ins.spline.points), weights: ins.weights },
-          0,
-        );
-        strip.draw(ins === null ? s.spline.knots : ins.spline.knots, s.spline.degree);
+        layer.draw(last ? null : insertionStep(d.steps, k, s.spline), 0);
+        strip.draw(k === 0 ? s.spline.knots : d.steps[k - 1]!.spline.knots, s.spline.degree);
         const px = (p: readonly number[]) => `${r2(fig.frame.x(p[0]!))},${r2(fig.frame.y(p[1]!))}`;
         pieces
           .selectAll("polyline")

@@ -5,12 +5,9 @@
  */
 import { evaluateByInsertion, type InsertionEvaluation, type Spline } from "../kernel/index.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
-import { r2 } from "../figures/frame.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
-import { planeFigure } from "../figures/planeFigure.js";
-import { xys, type XY } from "../figures/xy.js";
 import { SplineElement, type ElementState, type Figure } from "./base.js";
-import { HEIGHT, knotStrip, planeBox, SUB, WIDTH } from "./plane.js";
+import { curveFigure, curveMark, insertionStep, knotStrip } from "./plane.js";
 
 const ordinal = (k: number) => ["first", "second", "third", "fourth", "fifth", "sixth"][k] ?? `${k + 1}th`;
 
@@ -20,41 +17,18 @@ export class BsplineEvaluate extends SplineElement {
     return [...run.steps.map((_, k) => `The ${ordinal(k)} insertion of t`), "Read off f(t)"];
   }
   protected build(host: HTMLElement, state: ElementState): Figure {
-    let shown: Spline = state.spline;
-    const fig = planeFigure(host, {
-      width: WIDTH,
-      height: HEIGHT,
-      box: planeBox(state.spline.points),
-      over: ["insertion", "value"],
-      name: (i) => `p${SUB(i + 1)}`,
-      points: { textOf: (i) => `p${SUB(i + 1)}` },
-      onMove: (i, to: XY) => this.moved(shown.points.map((p, k) => (k === i ? [...to] : [...p]))),
-    });
+    const fig = curveFigure(host, state.spline, ["insertion", "value"], (i, to) => this.movePoint(i, to));
     const layer = insertionLayer(fig.frame.layer("insertion"), { x: fig.frame.x, y: fig.frame.y, labels: false });
-    const value = fig.frame.layer("value").append("g").attr("class", "element-value");
-    value.append("circle").attr("r", 8).attr("class", "curve-point");
-    value.append("text").attr("dy", "-1em").attr("text-anchor", "middle");
+    const value = curveMark(fig.frame, "value", 8);
     const strip = knotStrip(host, state.spline, { greville: false });
     return {
-      draw: (s) => {
-        shown = s.spline;
+      draw: (s, moved) => {
         const run: InsertionEvaluation = evaluateByInsertion(s.spline, s.t);
-        fig.draw(s.spline);
+        fig.redraw(s.spline, moved);
         const k = Math.min(s.step, run.steps.length);
-        const ins = k > 0 ? run.steps[k - 1]! : null;
-        const before = k > 1 ? run.steps[k - 2]!.spline : s.spline;
-        layer.draw(
-          ins === null ? null : { before: xys(before.points), after: xys(ins.spline.points), weights: ins.weights },
-          0,
-        );
-        strip.draw(ins === null ? s.spline.knots : ins.spline.knots, s.spline.degree);
-        const reading = s.step > run.steps.length;
-        value.attr("visibility", reading ? "visible" : "hidden");
-        if (reading) {
-          const [x, y] = run.value as [number, number];
-          value.attr("transform", `translate(${r2(fig.frame.x(x))},${r2(fig.frame.y(y))})`);
-          value.select("text").text(`f(${formatFraction(s.t)})`);
-        }
+        layer.draw(insertionStep(run.steps, k, s.spline), 0);
+        strip.draw(k === 0 ? s.spline.knots : run.steps[k - 1]!.spline.knots, s.spline.degree);
+        value.at(s.step > run.steps.length ? run.value : null, `f(${formatFraction(s.t)})`);
         fig.frame.describe(this.describe(s));
       },
     };

@@ -7,10 +7,9 @@ import { checkInsertion, insertKnot, type Insertion, type InsertionWeight, type 
 import { formatFraction } from "../figures/fraction.js";
 import { insertionAxis } from "../figures/insertionAxis.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
-import { planeFigure } from "../figures/planeFigure.js";
-import { xys, type XY } from "../figures/xy.js";
+import { xys } from "../figures/xy.js";
 import { SplineElement, type ElementState, type Figure } from "./base.js";
-import { HEIGHT, planeBox, SUB, WIDTH } from "./plane.js";
+import { curveFigure, SUB, WIDTH } from "./plane.js";
 
 const STEPS = ["The new Greville abscissae η", "The new control points"] as const;
 
@@ -31,16 +30,7 @@ export class BsplineInsert extends SplineElement {
     return STEPS;
   }
   protected build(host: HTMLElement, state: ElementState): Figure {
-    let shown: Spline = state.spline;
-    const fig = planeFigure(host, {
-      width: WIDTH,
-      height: HEIGHT,
-      box: planeBox(state.spline.points),
-      over: ["insertion"],
-      name: (i) => `p${SUB(i + 1)}`,
-      points: { textOf: (i) => `p${SUB(i + 1)}` },
-      onMove: (i, to: XY) => this.moved(shown.points.map((p, k) => (k === i ? [...to] : [...p]))),
-    });
+    const fig = curveFigure(host, state.spline, ["insertion"], (i, to) => this.movePoint(i, to));
     const layer = insertionLayer(fig.frame.layer("insertion"), {
       x: fig.frame.x,
       y: fig.frame.y,
@@ -56,10 +46,9 @@ export class BsplineInsert extends SplineElement {
       label: "The knots and their Greville abscissae, before and after the insertion.",
     });
     return {
-      draw: (s) => {
-        shown = s.spline;
+      draw: (s, moved) => {
         const ins: Insertion = insertKnot(s.spline, s.t);
-        fig.draw(s.spline);
+        fig.redraw(s.spline, moved);
         axis.draw({
           knots: s.step >= 1 ? ins.spline.knots : s.spline.knots,
           degree: s.spline.degree,

@@ -4,6 +4,11 @@
  * strip under a curve. Pure but for the strip.
  */
 import type { Box } from "../figures/constrain.js";
+import { r2 } from "../figures/frame.js";
+import type { InsertionFrame } from "../figures/insertionLayer.js";
+import { planeFigure, type PlaneFigure } from "../figures/planeFigure.js";
+import { xys } from "../figures/xy.js";
+import type { Insertion } from "../kernel/index.js";
 import { formatFraction } from "../figures/fraction.js";
 import { knotAxis } from "../figures/knotAxis.js";
 import { knotFrame } from "../figures/knotFrame.js";
@@ -32,6 +37,68 @@ export function planeBox(points: readonly (readonly number[])[], width = WIDTH, 
     [y0, y1] = [y0 - grow, y1 + grow];
   }
   return { x: [x0, x1], y: [y0, y1] };
+}
+
+/**
+ * The plane figure of a curve element: the box of its points, the points named p₁, p₂, ... and
+ * dragged (or moved with the keys), and `layers` over the polygon for the element's own marks.
+ */
+export function curveFigure(
+  host: HTMLElement,
+  spline: Spline,
+  layers: readonly string[],
+  onMove: (i: number, to: readonly number[]) => void,
+): PlaneFigure & { redraw(spline: Spline, moved?: number): void } {
+  const fig = planeFigure(host, {
+    width: WIDTH,
+    height: HEIGHT,
+    box: planeBox(spline.points),
+    over: layers,
+    name: (i) => `p${SUB(i + 1)}`,
+    points: { textOf: (i) => `p${SUB(i + 1)}` },
+    onMove,
+  });
+  return {
+    ...fig,
+    // After a drag only the moved point and the spans it acts on are drawn again.
+    redraw(s, moved) {
+      if (moved === undefined) fig.draw(s);
+      else {
+        fig.curve.update(s, moved);
+        fig.polygon.update(xys(s.points), moved);
+      }
+    },
+  };
+}
+
+/** A point on the curve with its label (f(t)), in layer `layer` of the figure; `at(null)` hides it. */
+export function curveMark(
+  f: Frame,
+  layer: string,
+  radius: number,
+): { at(p: readonly number[] | null, label: string): void } {
+  const mark = f.layer(layer).append("g").attr("class", "element-mark");
+  mark.append("circle").attr("r", radius).attr("class", "curve-point");
+  mark.append("text").attr("dy", "-1em").attr("text-anchor", "middle");
+  return {
+    at(p, label) {
+      mark.attr("visibility", p === null ? "hidden" : "visible");
+      if (p === null) return;
+      mark.attr("transform", `translate(${r2(f.x(p[0]!))},${r2(f.y(p[1]!))})`);
+      mark.select("text").text(label);
+    },
+  };
+}
+
+/**
+ * Step k (from 1) of a run of insertions from `start`: the polygons before and after it, with its
+ * weights; null at step 0.
+ */
+export function insertionStep(steps: readonly Insertion[], k: number, start: Spline): InsertionFrame | null {
+  if (k <= 0 || steps.length === 0) return null;
+  const ins = steps[Math.min(k, steps.length) - 1]!;
+  const before = k > 1 ? steps[Math.min(k, steps.length) - 2]!.spline : start;
+  return { before: xys(before.points), after: xys(ins.spline.points), weights: ins.weights };
 }
 
 /** A knot axis under a curve: the knots as stacks of dots, optionally the Greville abscissae. */

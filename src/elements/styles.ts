@@ -49,8 +49,8 @@ const OWN = `
 [hidden] { display: none !important; }
 .piece-box { fill: color-mix(in srgb, var(--accent) 12%, transparent); stroke: var(--accent); stroke-width: 1.5; }
 .piece-count text { fill: var(--fg); font-size: 1em; }
-.element-marker circle, .element-value circle { fill: var(--bg); stroke: var(--c-vermillion); stroke-width: 3; }
-.element-marker text, .element-value text { fill: var(--t-vermillion); font-size: 1em; }
+.element-mark circle { fill: var(--bg); stroke: var(--c-vermillion); stroke-width: 3; }
+.element-mark text { fill: var(--t-vermillion); font-size: 1em; }
 `;
 
 let shared: CSSStyleSheet | string | null = null;
