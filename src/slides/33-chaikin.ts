@@ -1,12 +1,11 @@
 import { defineSlide } from "../deck/slide.js";
 import { formatFraction } from "../figures/fraction.js";
-import { r2 } from "../figures/frame.js";
-import { groups } from "../figures/groups.js";
+import { marksOf, subdivisionLevels } from "../figures/subdivisionLevels.js";
 import { knotAxis, sub } from "../figures/knotAxis.js";
 import { knotFrame } from "../figures/knotFrame.js";
 import { planeFigure } from "../figures/planeFigure.js";
-import { xy, type XY } from "../figures/xy.js";
-import { cornerCut, subdivide, type Point, type Spline } from "../kernel/index.js";
+import type { XY } from "../figures/xy.js";
+import { cornerCut, subdivide, type Spline } from "../kernel/index.js";
 import { agreement, planePoints } from "../lecture/index.js";
 import { block, para } from "./layout.js";
 
@@ -29,8 +28,6 @@ const KNOTS: readonly number[] = (() => {
 const LEVELS = ["Cut every corner: level 1", "Cut again: level 2", "And again: level 3"] as const;
 const AS_INSERTION = "The same as inserting every midpoint";
 const spline = (p: readonly XY[]): Spline => ({ degree: DEGREE, knots: KNOTS, points: p });
-const pathOf = (points: readonly Point[], x: (v: number) => number, y: (v: number) => number) =>
-  points.map((p) => `${r2(x(p[0]!))},${r2(y(p[1]!))}`).join(" ");
 
 export const chaikin = defineSlide({
   title: "Subdivision: Corner Cutting",
@@ -82,6 +79,7 @@ export const chaikin = defineSlide({
       name: (i) => `p${i + 1}`,
     });
     const f = fig.frame;
+    const drawn = subdivisionLevels(f);
     // The knots of the level shown, their values written while there is room for them.
     const k = knotFrame(figure, { height: 70, layers: ["named", "dots"] });
     const named = knotAxis(k.layer("named"), { x: k.x, baseline: 26 });
@@ -98,35 +96,14 @@ export const chaikin = defineSlide({
       const shown = asInsertion ? 1 : reached;
       const level = levels[shown]!;
       fig.draw(s, { points: { textOf: (i) => `p${sub(i + 1)}`, classOf: () => (shown > 0 ? "idle-point" : null) } });
-      // The polygons of the levels before, dashed; the level shown, with its points.
-      const older = levels.slice(1, shown).map((l) => pathOf(l.spline.points, f.x, f.y));
-      f.layer("older")
-        .selectAll("polyline")
-        .data(older)
-        .join("polyline")
-        .attr("class", "history-polygon")
-        .attr("points", (d) => d);
-      const current = shown === 0 ? [] : [level.spline.points];
-      f.layer("level")
-        .selectAll("polyline")
-        .data(current)
-        .join("polyline")
-        .attr("class", "level-polygon")
-        .attr("points", (d) => pathOf(d, f.x, f.y));
-      // The cut points of the level shown (corner cutting of the level before), or the inserted ones.
+      // The polygons of the levels before, dashed; the level shown, with its points: the cut points
+      // (corner cutting of the level before) and, at the last step, a ring round each the insertions make.
       const cut = shown === 0 ? [] : cornerCut(levels[shown - 1]!.spline.points).points;
-      // At the last step, a ring round each: the points the insertions make.
-      const marks = [
-        ...cut.map((q) => ({ q: xy(q), inserted: false })),
-        ...(asInsertion ? level.spline.points.map((q) => ({ q: xy(q), inserted: true })) : []),
-      ];
-      const dots = groups(f.layer("cuts"), "cut-point", marks, (g) => g.append("circle"));
-      dots.classed("inserted", (d) => d.inserted);
-      dots
-        .select("circle")
-        .attr("r", (d) => (d.inserted ? 8 : 4.5))
-        .attr("cx", (d) => r2(f.x(d.q[0])))
-        .attr("cy", (d) => r2(f.y(d.q[1])));
+      drawn.draw({
+        older: levels.slice(1, shown).map((l) => l.spline.points),
+        current: shown === 0 ? null : level.spline.points,
+        marks: [...marksOf(cut, false), ...(asInsertion ? marksOf(level.spline.points, true) : [])],
+      });
 
       // The knots of the level shown: their number doubles with each level.
       k.x.domain([KNOTS[0]!, KNOTS[KNOTS.length - 1]!]);

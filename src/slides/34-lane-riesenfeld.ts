@@ -1,10 +1,9 @@
 import { choice } from "../deck/codecs.js";
 import { defineSlide } from "../deck/slide.js";
-import { r2 } from "../figures/frame.js";
-import { groups } from "../figures/groups.js";
+import { marksOf, polylineOf, subdivisionLevels } from "../figures/subdivisionLevels.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { sub } from "../figures/knotAxis.js";
-import { xy, type XY } from "../figures/xy.js";
+import type { XY } from "../figures/xy.js";
 import { laneRiesenfeld, subdivide, type Point, type Spline, type SubdivisionLevel } from "../kernel/index.js";
 import { agreement, planePoints } from "../lecture/index.js";
 import { block, para } from "./layout.js";
@@ -27,8 +26,6 @@ const knotsFor = (D: number, n: number): number[] => {
   const L = n - D;
   return [...Array<number>(D).fill(0), ...Array.from({ length: L - 1 }, (_, i) => i + 1), ...Array<number>(D).fill(L)];
 };
-const pathOf = (points: readonly Point[], x: (v: number) => number, y: (v: number) => number) =>
-  points.map((p) => `${r2(x(p[0]!))},${r2(y(p[1]!))}`).join(" ");
 const gapOf = (a: Point, b: Point) => Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!);
 /** Lane and Riesenfeld's rule applied to the level before: its points, and which of them the insertions make too. */
 function compare(before: SubdivisionLevel, level: SubdivisionLevel, D: number) {
@@ -113,6 +110,7 @@ export const laneRiesenfeldSlide = defineSlide({
       name: (i) => `p${i + 1}`,
     });
     const f = fig.frame;
+    const drawn = subdivisionLevels(f);
     const dragMessage = block(figure, "p", { className: "state-message", role: "status" });
     const status = para(figure, "", { className: "caption" });
     status.classList.add("subdivision-status");
@@ -126,13 +124,6 @@ export const laneRiesenfeldSlide = defineSlide({
       const shown = last ? LEVELS.length : reached;
       const level = levels[shown]!;
       fig.draw(s, { points: { textOf: (i) => `p${sub(i + 1)}`, classOf: () => (shown > 0 ? "idle-point" : null) } });
-      const older = levels.slice(1, shown).map((l) => pathOf(l.spline.points, f.x, f.y));
-      f.layer("older")
-        .selectAll("polyline")
-        .data(older)
-        .join("polyline")
-        .attr("class", "history-polygon")
-        .attr("points", (q) => q);
       const c = shown === 0 ? null : compare(levels[shown - 1]!, level, d);
       // The rounds of averaging before the last, thin; the new polygon; Lane and Riesenfeld's points as rings.
       f.layer("rounds")
@@ -140,24 +131,15 @@ export const laneRiesenfeldSlide = defineSlide({
         .data(c === null || last ? [] : c.rounds.slice(0, -1))
         .join("polyline")
         .attr("class", "lr-round")
-        .attr("points", (q) => pathOf(q, f.x, f.y));
-      f.layer("level")
-        .selectAll("polyline")
-        .data(shown === 0 ? [] : [level.spline.points])
-        .join("polyline")
-        .attr("class", "level-polygon")
-        .attr("points", (q) => pathOf(q, f.x, f.y));
-      const marks = [
-        ...(shown === 0 ? [] : level.spline.points.map((q) => ({ q: xy(q), inserted: false }))),
-        ...(c === null || !last ? [] : c.made.map((q) => ({ q: xy(q), inserted: true }))),
-      ];
-      const dots = groups(f.layer("cuts"), "cut-point", marks, (g) => g.append("circle"));
-      dots.classed("inserted", (m) => m.inserted);
-      dots
-        .select("circle")
-        .attr("r", (m) => (m.inserted ? 8 : 4.5))
-        .attr("cx", (m) => r2(f.x(m.q[0])))
-        .attr("cy", (m) => r2(f.y(m.q[1])));
+        .attr("points", (q) => polylineOf(f, q));
+      drawn.draw({
+        older: levels.slice(1, shown).map((l) => l.spline.points),
+        current: shown === 0 ? null : level.spline.points,
+        marks: [
+          ...(shown === 0 ? [] : marksOf(level.spline.points, false)),
+          ...(c === null || !last ? [] : marksOf(c.made, true)),
+        ],
+      });
 
       const rows = levels.slice(0, Math.max(reached, last ? LEVELS.length : 0) + 1);
       table.innerHTML =
