@@ -1,15 +1,22 @@
 import { refusal } from "./errors.js";
 import { formatNumber as fmt, formatTimes } from "./format.js";
+import { COORDINATE_LIMIT } from "./bounds.js";
 import { countOf } from "./knots.js";
 import {
   examine,
   findSpan,
   guarded,
+  knotListOf,
   madeSpline,
+  paddedKnots,
   parameterProblem,
   pointAt,
   preparedFrom,
   prepare,
+  recall,
+  recalled,
+  rememberValid,
+  spanOf,
   type KnotFrame,
   type Prepared,
 } from "./prepared.js";
@@ -32,9 +39,17 @@ export interface InsertionWeight {
   eta: number;
 }
 
-/** One knot insertion, with the construction a figure needs to animate it. */
+/**
+ * One knot insertion, with the construction a figure needs to animate it. The construction
+ * (`grevilleBefore`, `grevilleAfter`, `weights`) is read through getters, made when first read and
+ * then kept: a spread or a JSON copy of an insertion leaves it out, so read it by name.
+ */
 export interface Insertion {
-  /** The new spline: the same curve, one more knot and one more control point. */
+  /**
+   * The new spline: the same curve, one more knot and one more control point. Its points off the
+   * changed ones are the old values, and may be the old spline's own arrays (points are values,
+   * never changed: see Spline); the points the insertion made are new arrays.
+   */
   spline: Spline;
   /** The inserted knot. */
   t: number;
@@ -62,12 +77,79 @@ const NEW_KNOT = "of the new knot";
  * is not mutated. t must lie inside the domain and occur fewer than D times.
  *
  * The new spline is built at once, O(n); the construction (`grevilleBefore`, `grevilleAfter`,
- * `weights`) when first read, then kept (below EAGER_BELOW control points at once, which costs less
- * than three getters). The kernel knows the new spline to be valid: it does not check it again
+ * `weights`) when first read, then kept. The kernel knows the new spline to be valid: it does not check it again
  * when it is used.
  */
 export function insertKnot(spline: Spline, t: number): Insertion {
-  return insertInto(prepare(spline), t);
+  const known = recall(spline);
+  if (known === null) {
+    // Not seen before: checked and inserted into in one pass, the common case; anything else (or
+    // anything wrong) by the checks of `prepare`, which say what.
+    const fresh = insertIntoNew(spline, t);
+    if (fresh !== null) return fresh;
+  }
+  return insertInto(known ?? prepare(spline), t);
+}
+
+/**
+ * insertKnot on a spline the kernel has not seen, whose parts `recall` just read: its knots and its
+ * points are each read once, checked as `prepare` checks them and written into its flat form (kept:
+ * the spline is then known), while the points off the D new ones go into the new polygon as they
+ * are. Null, at no cost to correctness, for anything but plain arrays of numbers that make a valid
+ * spline and a t that can be inserted: `prepare` then reads the spline again and says what is wrong.
+ */
+function insertIntoNew(spline: Spline, t: number): Insertion | null {
+  try {
+    return insertIntoNewUnguarded(spline, t);
+  } catch {
+    // A Proxy that throws, say: `prepare` reads the spline again and says what is wrong.
+    return null;
+  }
+}
+
+function insertIntoNewUnguarded(spline: Spline, t: number): Insertion | null {
+  const { degree, knots, points } = recalled;
+  if (!Array.isArray(knots) || !Array.isArray(points) || typeof t !== "number") return null;
+  const U = paddedKnots(knots, degree);
+  if (U === null) return null;
+  const p = degree as number;
+  const n = U.length - 1 - p;
+  if (points.length !== n || !(t > U[0]! && t < U[U.length - 1]!)) return null;
+  const k = spanOf(U, p, n, t);
+  let before = 0;
+  while (before < p && U[k - before] === t) before++;
+  if (before >= p) return null;
+
+  const first: unknown = points[0];
+  if (!Array.isArray(first) || first.length < 1) return null;
+  const dim = first.length;
+  const P = floats(n * dim);
+  // Old point i goes to the new polygon at i up to k - p, at i + 1 from k on; the D new points
+  // k - p + 1 .. k are combinations (finish).
+  const next = new Array<Point>(n + 1);
+  const L = COORDINATE_LIMIT;
+  for (let i = 0; i < n; i++) {
+    const q: unknown = i === 0 ? first : points[i];
+    if (!Array.isArray(q) || q.length !== dim) return null;
+    if (dim === 2) {
+      const x: unknown = q[0];
+      const y: unknown = q[1];
+      if (!(typeof x === "number" && typeof y === "number" && x >= -L && x <= L && y >= -L && y <= L)) return null;
+      P[2 * i] = x;
+      P[2 * i + 1] = y;
+    } else {
+      for (let c = 0; c < dim; c++) {
+        const x: unknown = q[c];
+        if (!(typeof x === "number" && x >= -L && x <= L)) return null;
+        P[i * dim + c] = x;
+      }
+    }
+    if (i <= k - p) next[i] = q as Point;
+    else if (i >= k) next[i + 1] = q as Point;
+  }
+  const list = knotListOf(U);
+  const prep = rememberValid(spline, recalled, U, list, P, dim);
+  return finish(prep, k, t, before, withKnot(list, k, t), next);
 }
 
 /** insertKnot on a spline whose flat form the kernel has. */
@@ -82,7 +164,7 @@ function insertInto(prep: Prepared, t: number): Insertion {
   }
   if (k < 0 || before >= p) throw refusal(insertionProblem(prep, t)!);
 
-  const knots = knotsWith(U, k, t);
+  const knots = withKnot(prep.knots, k, t);
   // The points off the D new ones k - p + 1 .. k: fresh arrays.
   const points = new Array<Point>(n + 1);
   if (dim === 2) {
@@ -101,7 +183,7 @@ function insertInto(prep: Prepared, t: number): Insertion {
  * with the construction made at once, from EAGER_BELOW on an InsertionResult that makes it when read.
  */
 function finish(prep: Prepared, k: number, t: number, before: number, knots: number[], points: Point[]): Insertion {
-  const { degree: p, n, dim, U, P } = prep;
+  const { degree: p, dim, U, P } = prep;
   const alphas = new Array<number>(p);
   let first = -1;
   let last = -1;
@@ -130,23 +212,7 @@ function finish(prep: Prepared, k: number, t: number, before: number, knots: num
   }
 
   const next = madeSpline(p, knots, points, () => inserted(prep, k, t, alphas));
-  const changed: [number, number] | null = first < 0 ? null : [first, last];
-  if (n >= EAGER_BELOW) return new InsertionResult(next, t, k, before, changed, prep, alphas);
-  // Small: the construction at once, as plain data (cheaper than three getters).
-  const own = grevilleOf(prep);
-  const grevilleBefore = own.slice();
-  const grevilleAfter = grevilleAfterInsertion(own, U, k, t, p);
-  return {
-    spline: next,
-    t,
-    position: k,
-    multiplicityBefore: before,
-    multiplicityAfter: before + 1,
-    grevilleBefore,
-    grevilleAfter,
-    weights: insertionWeights(grevilleAfter, k, p, alphas),
-    changed,
-  };
+  return new InsertionResult(next, t, k, before, first < 0 ? null : [first, last], prep, alphas);
 }
 
 /** Gr of the knots of `prep`, computed once per spline and kept (the kernel's copy: hand out a slice). */
@@ -187,43 +253,39 @@ function grevilleAfterInsertion(before: readonly number[], U: Float64Array, k: n
   return xi;
 }
 
-/** The knots of the padded vector U (b_1 .. b_m at U[1 .. m]) with t inserted at position k, as a plain list. */
-function knotsWith(U: Float64Array, k: number, t: number): number[] {
-  const m = U.length - 2;
-  const knots = new Array<number>(m + 1);
-  for (let i = 0; i < k; i++) knots[i] = U[i + 1]!;
-  knots[k] = t;
-  for (let i = k; i < m; i++) knots[i + 1] = U[i + 1]!;
-  return knots;
+/**
+ * A copy of the list of knots with t inserted at position k: a block copy where the browser has one
+ * (toSpliced), pushed otherwise; either way a list without holes, which the next insertion copies
+ * as a block again.
+ */
+function withKnot(knots: readonly number[], k: number, t: number): number[] {
+  if (hasToSpliced)
+    return (knots as unknown as { toSpliced(at: number, remove: number, x: number): number[] }).toSpliced(k, 0, t);
+  const out: number[] = [];
+  for (let i = 0; i < k; i++) out.push(knots[i]!);
+  out.push(t);
+  for (let i = k; i < knots.length; i++) out.push(knots[i]!);
+  return out;
 }
 
-/**
- * Below this many control points the construction costs less than putting it off (three own getters
- * cost some 240 ns, about what the construction of 24 points costs): it is made at once.
- */
-const EAGER_BELOW = 24;
+const hasToSpliced = typeof (Array.prototype as { toSpliced?: unknown }).toSpliced === "function";
 
 /**
- * The Insertion that insertKnot returns from EAGER_BELOW control points on (below, a plain object):
- * plain data, and the construction (grevilleBefore, grevilleAfter, weights) as getters of its own
- * that compute it when first read and then keep it. So it reads, spreads and compares as an object
- * of nine fields.
+ * The Insertion that insertKnot returns: plain data, and the construction (grevilleBefore,
+ * grevilleAfter, weights) as getters of the class, which compute it when first read and then keep
+ * it. A getter of the class costs nothing until it is read (a getter of each object cost some 80 ns
+ * to define, three of them more than the rest of an insertion at n = 100); so a spread or a JSON
+ * copy of an insertion leaves the construction out: read it by name.
  */
-class InsertionResult {
-  // Declared only: the constructor makes them, in the order of the Insertion interface.
-  declare spline: Spline;
-  declare t: number;
-  declare position: number;
-  declare multiplicityBefore: number;
-  declare multiplicityAfter: number;
-  declare grevilleBefore: number[];
-  declare grevilleAfter: number[];
-  declare weights: InsertionWeight[];
-  declare changed: [number, number] | null;
-  // The kernel's own copies of what the construction needs (the public fields are the caller's).
+class InsertionResult implements Insertion {
+  readonly spline: Spline;
+  readonly t: number;
+  readonly position: number;
+  readonly multiplicityBefore: number;
+  readonly multiplicityAfter: number;
+  readonly changed: [number, number] | null;
+  // The kernel's own copies of what the construction needs (the public lists are the caller's).
   readonly #prep: Prepared;
-  readonly #k: number;
-  readonly #t: number;
   readonly #alphas: readonly number[];
   #before: number[] | null = null;
   #after: number[] | null = null;
@@ -238,65 +300,35 @@ class InsertionResult {
     prep: Prepared,
     alphas: readonly number[],
   ) {
-    this.#prep = prep;
-    this.#k = position;
-    this.#t = t;
-    this.#alphas = alphas;
     this.spline = spline;
     this.t = t;
     this.position = position;
     this.multiplicityBefore = multiplicityBefore;
     this.multiplicityAfter = multiplicityBefore + 1;
-    Object.defineProperty(this, "grevilleBefore", InsertionResult.#lazyBefore);
-    Object.defineProperty(this, "grevilleAfter", InsertionResult.#lazyAfter);
-    Object.defineProperty(this, "weights", InsertionResult.#lazyWeights);
     this.changed = changed;
+    this.#prep = prep;
+    this.#alphas = alphas;
   }
 
-  #grevilleBefore(): number[] {
+  get grevilleBefore(): number[] {
     return (this.#before ??= grevilleOf(this.#prep).slice());
   }
 
-  #grevilleAfter(): number[] {
+  get grevilleAfter(): number[] {
     // From the kernel's own abscissae, not from grevilleBefore: that list is the caller's once read.
     const prep = this.#prep;
-    return (this.#after ??= grevilleAfterInsertion(grevilleOf(prep), prep.U, this.#k, this.#t, prep.degree));
+    return (this.#after ??= grevilleAfterInsertion(grevilleOf(prep), prep.U, this.position, this.t, prep.degree));
   }
 
-  #weightsOf(): InsertionWeight[] {
-    const p = this.#prep.degree;
-    return (this.#weights ??= insertionWeights(this.#grevilleAfter(), this.#k, p, this.#alphas));
+  get weights(): InsertionWeight[] {
+    return (this.#weights ??= insertionWeights(this.grevilleAfter, this.position, this.#prep.degree, this.#alphas));
   }
-
-  static readonly #lazyBefore: PropertyDescriptor = {
-    get(this: InsertionResult) {
-      return this.#grevilleBefore();
-    },
-    enumerable: true,
-    configurable: true,
-  };
-
-  static readonly #lazyAfter: PropertyDescriptor = {
-    get(this: InsertionResult) {
-      return this.#grevilleAfter();
-    },
-    enumerable: true,
-    configurable: true,
-  };
-
-  static readonly #lazyWeights: PropertyDescriptor = {
-    get(this: InsertionResult) {
-      return this.#weightsOf();
-    },
-    enumerable: true,
-    configurable: true,
-  };
 }
 
 /** The flat form of the spline that inserting t at span k makes, with the insertion's weights, from the old one's. */
 function inserted(prep: Prepared, k: number, t: number, alphas: readonly number[]): Prepared {
-  const { degree: p, n, dim, U, P } = prep;
-  const knots = knotsWith(U, k, t);
+  const { degree: p, n, dim, P } = prep;
+  const knots = withKnot(prep.knots, k, t);
   const Q = floats((n + 1) * dim);
   for (let x = 0; x < (k - p + 1) * dim; x++) Q[x] = P[x]!;
   for (let i = k - p + 1; i <= k; i++) {

@@ -116,6 +116,17 @@ export function inspectKnots(knots: unknown, degree: unknown, options?: unknown)
   }
 }
 
+/**
+ * The knots of a plain array read once each into a padded vector, when they form a valid degree-D
+ * knot vector in the lecture's convention (exactly what `inspectKnots` accepts without options);
+ * null otherwise, and then `inspectKnots` says why.
+ */
+export function readValidKnots(knots: readonly unknown[], degree: unknown): Float64Array | null {
+  if (!isDegree(degree)) return null;
+  const read = readPadded(knots, degree);
+  return read instanceof Float64Array && paddedValid ? read : null;
+}
+
 /** Whether the vector that `readPadded` read last is valid. */
 let paddedValid = false;
 
@@ -134,6 +145,7 @@ function readPadded(knots: readonly unknown[], D: number): Float64Array | unknow
   let prev = -Infinity;
   let run = 0;
   let firstRun = 0;
+  const limit = KNOT_LIMIT;
   for (let i = 0; i < m; i++) {
     const x = knots[i];
     if (typeof x !== "number") {
@@ -145,7 +157,7 @@ function readPadded(knots: readonly unknown[], D: number): Float64Array | unknow
     }
     U[i + 1] = x;
     // NaN and the infinities fail the range test.
-    if (!(x >= -KNOT_LIMIT && x <= KNOT_LIMIT)) ok = false;
+    if (!(x >= -limit && x <= limit)) ok = false;
     else if (x === prev) {
       if (++run > D) ok = false;
     } else {

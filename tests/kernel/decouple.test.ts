@@ -6,14 +6,14 @@ import {
   insertKnot,
   knotRuns,
   toBezier,
-  type Insertion,
   type Point,
   type Spline,
 } from "../../src/kernel/index.js";
 import { expectClose, magnitude, splineArb } from "../helpers.js";
+import { fields } from "./insertionFields.js";
 
-/** A step with its getters read: what `insertKnot` returns. */
-const read = (step: Insertion): Insertion => ({ ...step });
+/** A step, or an insertion, with its getters read. */
+const read = fields;
 
 /** A cubic plane curve with n control points on the knots 0, 1, ..., n - 3 (ends three times). */
 function long(n: number): Spline {
@@ -30,7 +30,7 @@ describe("decouple keeps each step compactly and gives what insertKnot gives", (
         let current = spline;
         for (const step of run.steps) {
           const replay = insertKnot(current, step.t);
-          expect(read(step)).toEqual(replay);
+          expect(read(step)).toEqual(read(replay));
           current = replay.spline;
         }
         expect(run.spline).toEqual(current);
@@ -67,7 +67,7 @@ describe("decouple keeps each step compactly and gives what insertKnot gives", (
     expect(run.spline.points).toHaveLength(5000 + 2 * 4996);
     for (const k of [0, 4999, run.steps.length - 1]) {
       const before = k === 0 ? spline : run.steps[k - 1]!.spline;
-      expect(read(run.steps[k]!)).toEqual(insertKnot(before, run.steps[k]!.t));
+      expect(read(run.steps[k]!)).toEqual(read(insertKnot(before, run.steps[k]!.t)));
     }
     expect(knotRuns(run.spline.knots).every((r) => r.multiplicity === 3)).toBe(true);
     const fast = toBezier(spline);

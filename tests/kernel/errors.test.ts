@@ -167,7 +167,15 @@ describe("transformations return new values and never mutate their input", () =>
     expect(spline.points).toEqual(points);
     const inserted = results[0] as ReturnType<typeof insertKnot>;
     expect(inserted.spline.knots).not.toBe(spline.knots);
-    expect(inserted.spline.points[0]).not.toBe(spline.points[0]);
+    expect(inserted.spline.points).not.toBe(spline.points);
+    // The points the insertion made are new arrays; the others are the old values (perhaps the same arrays).
+    const [first, last] = inserted.changed!;
+    const made = inserted.spline.points.slice(first, last + 1);
+    for (const p of made) expect(spline.points).not.toContain(p);
+    expect([...inserted.spline.points.slice(0, first), ...inserted.spline.points.slice(last + 1)]).toEqual([
+      ...points.slice(0, first),
+      ...points.slice(last),
+    ]);
   });
 
   it("a spline object built anew with other points is validated anew", () => {

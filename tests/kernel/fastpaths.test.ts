@@ -9,6 +9,7 @@ import {
   type Spline,
 } from "../../src/kernel/index.js";
 import { splineAndParameterArb } from "../helpers.js";
+import { fields } from "./insertionFields.js";
 
 /**
  * The kernel takes shorter paths for the common cases (plane curves, cubics, plain arrays of
@@ -90,15 +91,15 @@ describe("the shorter paths give the numbers of the general one", () => {
         }
         const a = fresh();
         const b = insertKnot(known, t);
-        expect({ ...a }).toEqual({ ...b });
+        expect(fields(a)).toEqual(fields(b));
         // Again, from the abscissae the kernel kept: the lists it handed out are the caller's to change.
-        const expected = { ...b, grevilleBefore: [...b.grevilleBefore], grevilleAfter: [...b.grevilleAfter] };
+        const expected = { ...fields(b), grevilleBefore: [...b.grevilleBefore], grevilleAfter: [...b.grevilleAfter] };
         b.grevilleBefore.fill(NaN);
         b.grevilleAfter.fill(NaN);
-        expect({ ...insertKnot(known, t) }).toEqual(expected);
+        expect(fields(insertKnot(known, t))).toEqual(expected);
         // The new splines of both are known valid, and a second insertion into them agrees too.
         if (checkInsertion(b.spline, t).length === 0) {
-          expect({ ...insertKnot(a.spline, t) }).toEqual({ ...insertKnot(b.spline, t) });
+          expect(fields(insertKnot(a.spline, t))).toEqual(fields(insertKnot(b.spline, t)));
         }
         // Lifted into space, the same insertion by the general path.
         const space = insertKnot(lifted(spline), t);

@@ -13,6 +13,7 @@ import {
   type Spline,
 } from "../../src/kernel/index.js";
 import { splineArb } from "../helpers.js";
+import { fields } from "./insertionFields.js";
 
 /** The spline with point i replaced, built anew: what withPoint must agree with. */
 const moved = (s: Spline, i: number, p: Point): Spline => ({
@@ -193,13 +194,15 @@ describe("traces are built when they are read", () => {
   it("insertKnot's construction is computed once, on first read, and equals decouple's step", () => {
     const s = long(100);
     const ins = insertKnot(s, 40.5);
+    // Getters of the result's class: nothing to define per insertion, nothing made until read.
     for (const key of ["grevilleBefore", "grevilleAfter", "weights"]) {
-      expect(typeof Object.getOwnPropertyDescriptor(ins, key)!.get).toBe("function");
+      expect(Object.getOwnPropertyDescriptor(ins, key)).toBeUndefined();
+      expect(typeof Object.getOwnPropertyDescriptor(Object.getPrototypeOf(ins), key)!.get).toBe("function");
     }
     expect(ins.weights).toBe(ins.weights);
     expect(ins.grevilleAfter).toBe(ins.grevilleAfter);
     expect(ins.weights.map((w) => w.eta)).toEqual(ins.grevilleAfter);
-    expect({ ...ins }).toEqual({ ...insertKnot({ ...s }, 40.5) });
+    expect(fields(ins)).toEqual(fields(insertKnot({ ...s }, 40.5)));
   });
 
   it("decouple's steps are made when first read, and then kept", () => {
