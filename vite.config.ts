@@ -1,4 +1,5 @@
-import { createServer, isRunnableDevEnvironment } from "vite";
+import { createHash } from "node:crypto";
+import { build, createServer, isRunnableDevEnvironment } from "vite";
 import { defineConfig, type Plugin } from "vitest/config";
 import { viteSingleFile } from "vite-plugin-singlefile";
 
@@ -7,8 +8,9 @@ import { viteSingleFile } from "vite-plugin-singlefile";
  * own, loaded when needed (src/deck/lazySlides.ts). The build runs the slide modules once in Node
  * to write the catalog the deck needs from the start: each slide's title, pages, part, steps and
  * whether it can be edited, and the module that exports it. The dev server imports them all.
+ * What the title slide says (its title and `titleWords`) goes to `titlePage`, for firstPaint (below).
  */
-function slideCatalog(): Plugin {
+function slideCatalog(titlePage: TitlePage): Plugin {
   const id = "\0virtual:slides";
   let serve = false;
   let root = "";
@@ -29,8 +31,10 @@ function slideCatalog(): Plugin {
           `import { slides as all } from ${JSON.stringify(index)};\n` +
           `export const slides = all.map(loadedSlide);\n`
         );
-      const entries = await catalog(root, index);
+      const { entries, words } = await catalog(root, index);
       for (const e of entries) this.addWatchFile(e.file);
+      titlePage.title = String(entries[0]!.info.title);
+      titlePage.words = words;
       // The first slide (the title) comes with the page: a first visit asks for no more code.
       const first = entries[0]!;
       const lines = entries.map((e, i) =>
@@ -47,11 +51,20 @@ function slideCatalog(): Plugin {
   };
 }
 
-/** Every slide of `index` with what the deck needs of it before its code loads, and the module that exports it. */
+/** What the page shows before its script runs: the title slide's title and its words (01-title.ts). */
+interface TitlePage {
+  title: string;
+  words: { className: string; html: string } | null;
+}
+
+/**
+ * Every slide of `index` with what the deck needs of it before its code loads, and the module that exports it;
+ * and the words of the first slide, if its module exports them as `titleWords`.
+ */
 async function catalog(
   root: string,
   index: string,
-): Promise<{ info: Record<string, unknown>; file: string; name: string }[]> {
+): Promise<{ entries: { info: Record<string, unknown>; file: string; name: string }[]; words: TitlePage["words"] }> {
   const server = await createServer({
     configFile: false,
     root,
@@ -78,16 +91,88 @@ async function catalog(
         if (found[i] === undefined || exports.length < found[i].count) found[i] = { file, name, count: exports.length };
       }
     }
-    return slides.map((s, i) => {
+    const entries = slides.map((s, i) => {
       // A slide no module exports by name comes with the whole list (every slide's code at once).
       const where = found[i] ?? { file: index, name: `slides[${i}]` };
       // All the slide says of itself but its code and its notes (they come with the code).
       const info = Object.fromEntries(Object.entries(s).filter(([k, v]) => k !== "notes" && typeof v !== "function"));
       return { info, file: where.file, name: where.name };
     });
+    const { titleWords } = await env.runner.import<{ titleWords?: TitlePage["words"] }>(entries[0]!.file);
+    return { entries, words: titleWords ?? null };
   } finally {
     await server.close();
   }
+}
+
+/**
+ * The title slide painted with the page (issue 11). The build writes the title slide's title and words
+ * (`titleWords` of its module, which its build() writes too) into index.html's #app, in the deck's markup, so
+ * that the first paint shows them where the deck will put them: deck.css's .first-paint lays the stage out as
+ * src/deck/stage.ts does, without a script. The deck replaces them when it starts (createChrome). A classic
+ * script in the head, src/deck/firstPaint.ts (a file of its own under the Content-Security-Policy, inline in
+ * the single file), runs before the first paint: it hides them when the address names another slide or page,
+ * hides the bar in an embed, and sets the theme the deck will set. The dev server has none of it.
+ */
+function firstPaint(first: TitlePage, o: { inline: boolean }): Plugin {
+  let root = "";
+  let script: Promise<{ code: string; fileName: string }> | null = null;
+  const escape = (text: string) => text.replace(/&/g, "&amp;").replace(/</g, "&lt;");
+  return {
+    name: "first-paint",
+    apply: "build",
+    configResolved(config) {
+      root = config.root;
+    },
+    buildStart() {
+      script = classicScript(`${root}/src/deck/firstPaint.ts`).then((code) => ({
+        code,
+        fileName: `assets/first-paint-${createHash("sha256").update(code).digest("hex").slice(0, 8)}.js`,
+      }));
+    },
+    async generateBundle() {
+      const { code, fileName } = await script!;
+      if (!o.inline) this.emitFile({ type: "asset", fileName, source: code });
+    },
+    transformIndexHtml: {
+      order: "post",
+      async handler(html) {
+        const app = '<div id="app"></div>';
+        if (first.words === null) throw new Error("The first slide's module exports no titleWords (01-title.ts).");
+        if (!html.includes(app) || !html.includes("<script")) throw new Error(`index.html has no ${app} or script.`);
+        const { code, fileName } = await script!;
+        const page =
+          `<div class="first-paint"><div class="bar" aria-hidden="true"></div>` +
+          `<main class="viewport"><div class="stage"><div class="slide">` +
+          `<h2 class="slide-title" elementtiming="slide-1">${escape(first.title)}</h2>` +
+          `<div class="slide-body ${first.words.className}">${first.words.html}</div>` +
+          `</div></div></main></div>`;
+        const tag = o.inline ? `<script>${code}</script>` : `<script src="./${fileName}"></script>`;
+        // Before the page's other scripts and its stylesheet: it runs as soon as it is there. (Replaced by
+        // functions: no "$&" in the code or the words is read as a pattern.)
+        return html.replace("<script", () => `${tag}\n    <script`).replace(app, () => `<div id="app">${page}</div>`);
+      },
+    },
+  };
+}
+
+/** A module and what it imports as one classic script (no import, no export), minified. */
+async function classicScript(entry: string): Promise<string> {
+  const built = await build({
+    configFile: false,
+    logLevel: "silent",
+    publicDir: false,
+    build: {
+      write: false,
+      minify: true,
+      lib: { entry, formats: ["iife"], name: "script", fileName: () => "script.js" },
+    },
+  });
+  const chunk = (Array.isArray(built) ? built : [built])
+    .flatMap((b) => ("output" in b ? b.output : []))
+    .find((c) => c.type === "chunk");
+  if (chunk === undefined) throw new Error(`No script built from ${entry}.`);
+  return chunk.code.trim();
 }
 
 /**
@@ -155,6 +240,9 @@ function libConfig(mode: "lib-elements" | "lib-kernel") {
   };
 }
 
+/** The title slide's title and words, found by slideCatalog, written into the page by firstPaint. */
+const first: TitlePage = { title: "", words: null };
+
 export default defineConfig(({ mode }) =>
   mode === "lib-elements" || mode === "lib-kernel"
     ? libConfig(mode)
@@ -163,7 +251,8 @@ export default defineConfig(({ mode }) =>
         base: "./",
         plugins: [
           elementsInDev(),
-          slideCatalog(),
+          slideCatalog(first),
+          firstPaint(first, { inline: mode === "single" }),
           katexWoff2Only(),
           ...(mode === "single" ? [viteSingleFile({ removeViteModuleLoader: true })] : []),
         ],

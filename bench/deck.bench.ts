@@ -262,6 +262,8 @@ async function oneRun(browser: Browser, origin: string, rate: number): Promise<R
 interface Load {
   firstPaint: number;
   textPainted: number;
+  /** The title slide's own title painted (PerformanceElementTiming of its h2, `elementtiming="slide-1"`). */
+  titlePainted: number;
   /** The first frame painted once the deck says it is ready: the slide itself. */
   slidePainted: number;
   ready: number;
@@ -279,7 +281,13 @@ async function firstLoad(browser: Browser, origin: string, rate: number): Promis
     uploadThroughput: 750_000 / 8,
   });
   await page.addInitScript(() => {
-    const w = window as unknown as { __ready: number; __slidePainted: number };
+    const w = window as unknown as { __ready: number; __slidePainted: number; __titlePainted: number };
+    // The first paint of the title slide's title, whichever element showed it (the page's or the deck's).
+    w.__titlePainted = NaN;
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries() as (PerformanceEntry & { identifier: string; renderTime: number })[])
+        if (e.identifier === "slide-1" && !(e.renderTime >= w.__titlePainted)) w.__titlePainted = e.renderTime;
+    }).observe({ type: "element", buffered: true });
     new MutationObserver((_m, o) => {
       if (document.querySelector("[data-ready=true]") !== null) {
         w.__ready = performance.now();
@@ -298,9 +306,14 @@ async function firstLoad(browser: Browser, origin: string, rate: number): Promis
   await page.evaluate(() => new Promise((done) => setTimeout(done, 300)));
   const t = await page.evaluate(() => {
     const paint = (name: string) => performance.getEntriesByName(name)[0]?.startTime ?? NaN;
-    const { __ready: ready, __slidePainted: slidePainted } = window as unknown as {
+    const {
+      __ready: ready,
+      __slidePainted: slidePainted,
+      __titlePainted: titlePainted,
+    } = window as unknown as {
       __ready: number;
       __slidePainted: number;
+      __titlePainted: number;
     };
     const scripts = performance
       .getEntriesByType("resource")
@@ -312,6 +325,7 @@ async function firstLoad(browser: Browser, origin: string, rate: number): Promis
     return {
       firstPaint: paint("first-paint"),
       textPainted: paint("first-contentful-paint"),
+      titlePainted,
       ready,
       slidePainted,
       scripts,
@@ -328,6 +342,7 @@ async function firstLoad(browser: Browser, origin: string, rate: number): Promis
   return {
     firstPaint: t.firstPaint,
     textPainted: t.textPainted,
+    titlePainted: t.titlePainted,
     slidePainted: t.slidePainted,
     ready: t.ready,
     jsGzip: jsGzip / 1024,
@@ -371,6 +386,7 @@ async function main(): Promise<void> {
       const load = {
         firstPaint: median(loads.map((l) => l.firstPaint)),
         textAfter: median(loads.map((l) => l.textPainted - l.firstPaint)),
+        titleAfter: median(loads.map((l) => l.titlePainted - l.firstPaint)),
         slideAfter: median(loads.map((l) => l.slidePainted - l.firstPaint)),
         ready: median(loads.map((l) => l.ready)),
         jsGzip: median(loads.map((l) => l.jsGzip)),
@@ -403,7 +419,8 @@ async function main(): Promise<void> {
             ] as [string, string, string][])
           : []),
         ["first load (slow network): first paint", ms(load.firstPaint), ""],
-        ["  text painted after first paint", ms(load.textAfter), "<= 300 ms"],
+        ["  text painted after first paint", ms(load.textAfter), ""],
+        ["  the title slide's text painted after first paint", ms(load.titleAfter), "<= 300 ms"],
         ["  the slide painted after first paint", ms(load.slideAfter), ""],
         ["  ready (interactive)", ms(load.ready), "<= 1500 ms"],
         ["  JavaScript for the first slide", `${load.jsGzip.toFixed(0)} KB gzip`, "<= 80 KB"],

@@ -148,6 +148,8 @@ export function createDeck(host: HTMLElement, slides: readonly Slide[], options:
     const h = section.querySelector("h2")!;
     h.id = `slide-${index + 1}-title`;
     h.tabIndex = -1;
+    // When the browser painted the title (PerformanceElementTiming; bench/deck.bench.ts reads it).
+    h.setAttribute("elementtiming", `slide-${index + 1}`);
     let reset: HTMLButtonElement | null = null;
     if (slide.editable) {
       reset = document.createElement("button");

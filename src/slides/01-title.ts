@@ -18,6 +18,19 @@ const DEFAULT: readonly XY[] = [
   [7.6, 1.6],
 ];
 
+/**
+ * What the title page says under its title, and the class of its body. build() writes it; the build writes it
+ * into index.html too, under the title, so that the page's first paint shows it where the deck puts it
+ * (vite.config.ts).
+ */
+export const titleWords = {
+  className: "title-slide",
+  html: `
+      <p class="author">Milind Sohoni</p>
+      <p class="hint caption">Press <kbd>→</kbd> or <kbd>Space</kbd> to step through, <kbd>O</kbd> for the contents,
+        <kbd>?</kbd> for every key. Drag the points.</p>`,
+};
+
 export const title = defineSlide({
   title: "B-Splines",
   pages: "1",
@@ -43,11 +56,8 @@ export const title = defineSlide({
     p: planePoints(DEFAULT),
   },
   build({ root, state, set }) {
-    root.classList.add("title-slide");
-    root.innerHTML = `
-      <p class="author">Milind Sohoni</p>
-      <p class="hint caption">Press <kbd>→</kbd> or <kbd>Space</kbd> to step through, <kbd>O</kbd> for the contents,
-        <kbd>?</kbd> for every key. Drag the points.</p>`;
+    root.classList.add(titleWords.className);
+    root.innerHTML = titleWords.html;
     const fig = planeFigure(block(root, "div", { className: "title-figure" }), {
       width: 1000,
       height: 330,

@@ -43,8 +43,9 @@ describe("loading what a slide needs, when it needs it", () => {
     await page.waitForSelector("#app[data-ready=true]", { state: "attached" });
     await page.waitForFunction(() => (window as unknown as { __readyAt?: number }).__readyAt !== undefined);
     const before = await loadedBeforeReady(page);
-    // The page's own script and stylesheet, and the body font: no formula engine, no other slide.
-    expect(before.filter((f) => f.endsWith(".js"))).toHaveLength(1);
+    // The page's own script and stylesheet, and the body font: no formula engine, no other slide (and the
+    // script that runs before the first paint: vite.config.ts, firstPaint).
+    expect(before.filter((f) => f.endsWith(".js") && !f.startsWith("first-paint-"))).toHaveLength(1);
     expect(before.filter((f) => /katex/i.test(f) && !/^KaTeX_Main-/.test(f))).toEqual([]);
     const src = await page.evaluate(() => document.querySelector<HTMLScriptElement>("script[type=module]")!.src);
     const code = await page.evaluate((s) => fetch(s).then((r) => r.text()), src);
@@ -74,12 +75,14 @@ describe("loading what a slide needs, when it needs it", () => {
 
   it("builds and typesets a slide reached before its code and KaTeX are there, and says ready only then", async () => {
     const { page, errors } = await open(deckUrl("index.html?probe#/1"), { ready: "body" });
-    // Hold every script but the page's own until the test lets them through.
+    // Hold every script but the page's own (and the one before its first paint) until the test lets them through.
     const entry = await page.evaluate(() => document.querySelector<HTMLScriptElement>("script[type=module]")!.src);
     let release!: () => void;
     const released = new Promise<void>((r) => (release = r));
     await page.route(/\/assets\/.+\.(js|css)$/, async (route) => {
-      if (route.request().url() !== entry && !/\/index-[^/]*\.css$/.test(route.request().url())) await released;
+      const held =
+        route.request().url() !== entry && !/\/(index-[^/]*\.css|first-paint-[^/]*\.js)$/.test(route.request().url());
+      if (held) await released;
       await route.continue();
     });
     await page.goto(url("B-Splines"));
