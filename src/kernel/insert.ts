@@ -17,6 +17,7 @@ import {
   recalled,
   rememberValid,
   spanOf,
+  type Derivation,
   type KnotFrame,
   type Prepared,
 } from "./prepared.js";
@@ -211,8 +212,7 @@ function finish(prep: Prepared, k: number, t: number, before: number, knots: num
     last = i;
   }
 
-  const next = madeSpline(p, knots, points, () => inserted(prep, k, t, alphas));
-  return new InsertionResult(next, t, k, before, first < 0 ? null : [first, last], prep, alphas);
+  return new InsertionResult(knots, points, t, k, before, first < 0 ? null : [first, last], prep, alphas);
 }
 
 /** Gr of the knots of `prep`, computed once per spline and kept (the kernel's copy: hand out a slice). */
@@ -277,7 +277,7 @@ const hasToSpliced = typeof (Array.prototype as { toSpliced?: unknown }).toSplic
  * to define, three of them more than the rest of an insertion at n = 100); so a spread or a JSON
  * copy of an insertion leaves the construction out: read it by name.
  */
-class InsertionResult implements Insertion {
+class InsertionResult implements Insertion, Derivation {
   readonly spline: Spline;
   readonly t: number;
   readonly position: number;
@@ -292,7 +292,8 @@ class InsertionResult implements Insertion {
   #weights: InsertionWeight[] | null = null;
 
   constructor(
-    spline: Spline,
+    knots: readonly number[],
+    points: readonly Point[],
     t: number,
     position: number,
     multiplicityBefore: number,
@@ -300,7 +301,8 @@ class InsertionResult implements Insertion {
     prep: Prepared,
     alphas: readonly number[],
   ) {
-    this.spline = spline;
+    // The new spline's flat form, when first needed, comes from this insertion (derived).
+    this.spline = madeSpline(prep.degree, knots, points, this);
     this.t = t;
     this.position = position;
     this.multiplicityBefore = multiplicityBefore;
@@ -308,6 +310,11 @@ class InsertionResult implements Insertion {
     this.changed = changed;
     this.#prep = prep;
     this.#alphas = alphas;
+  }
+
+  /** The flat form of the new spline, from the old one's and the weights. */
+  derived(): Prepared {
+    return inserted(this.#prep, this.position, this.t, this.#alphas);
   }
 
   get grevilleBefore(): number[] {

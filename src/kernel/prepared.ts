@@ -75,7 +75,12 @@ interface CacheEntry {
   points: unknown;
   /** Its flat form: the spline is valid (null until `derive` has given it). */
   prepared: Prepared | null;
-  derive: (() => Prepared) | null;
+  derive: Derivation | null;
+}
+
+/** Where the flat form of a spline the kernel made comes from, when it is first needed. */
+export interface Derivation {
+  derived(): Prepared;
 }
 
 /**
@@ -90,7 +95,7 @@ class MadeSpline implements Spline {
     public knots: readonly number[],
     public points: readonly Point[],
     prepared: Prepared | null,
-    derive: (() => Prepared) | null,
+    derive: Derivation | null,
   ) {
     this.#entry = { degree, knots, points, prepared, derive };
   }
@@ -109,7 +114,7 @@ export function madeSpline(
   degree: number,
   knots: readonly number[],
   points: readonly Point[],
-  derive: () => Prepared,
+  derive: Derivation,
 ): Spline {
   return new MadeSpline(degree, knots, points, null, derive);
 }
@@ -191,7 +196,7 @@ function remember(spline: object, entry: CacheEntry): void {
 function resolve(entry: CacheEntry): Prepared {
   let prepared = entry.prepared;
   if (prepared === null) {
-    prepared = entry.prepared = entry.derive!();
+    prepared = entry.prepared = entry.derive!.derived();
     entry.derive = null;
   }
   return prepared;
