@@ -417,7 +417,7 @@ class Trace {
     for (let i = 0; i < n + J; i++) points[i] = pointAt(P, i, dim);
     // A spline the kernel made: valid, and its flat form is put together when first needed, from
     // the kernel's own copies (not from `knots`, which is the caller's to keep).
-    const spline = madeSpline(p, knots, points, { derived: () => preparedFrom(p, this.knots(J), P, dim) });
+    const spline = madeSpline(p, knots, points, () => preparedFrom(p, this.knots(J), P, dim));
     const state: State = { spline, greville: null };
     if (J === this.count) this.final = state;
     else {

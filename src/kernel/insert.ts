@@ -17,7 +17,6 @@ import {
   recalled,
   rememberValid,
   spanOf,
-  type Derivation,
   type KnotFrame,
   type Prepared,
 } from "./prepared.js";
@@ -212,7 +211,8 @@ function finish(prep: Prepared, k: number, t: number, before: number, knots: num
     last = i;
   }
 
-  return new InsertionResult(knots, points, t, k, before, first < 0 ? null : [first, last], prep, alphas);
+  const next = madeSpline(p, knots, points, () => inserted(prep, k, t, alphas));
+  return new InsertionResult(next, t, k, before, first < 0 ? null : [first, last], prep, alphas);
 }
 
 /** Gr of the knots of `prep`, computed once per spline and kept (the kernel's copy: hand out a slice). */
@@ -277,7 +277,7 @@ const hasToSpliced = typeof (Array.prototype as { toSpliced?: unknown }).toSplic
  * to define, three of them more than the rest of an insertion at n = 100); so a spread or a JSON
  * copy of an insertion leaves the construction out: read it by name.
  */
-class InsertionResult implements Insertion, Derivation {
+class InsertionResult implements Insertion {
   readonly spline: Spline;
   readonly t: number;
   readonly position: number;
@@ -292,8 +292,7 @@ class InsertionResult implements Insertion, Derivation {
   #weights: InsertionWeight[] | null = null;
 
   constructor(
-    knots: readonly number[],
-    points: readonly Point[],
+    spline: Spline,
     t: number,
     position: number,
     multiplicityBefore: number,
@@ -301,8 +300,7 @@ class InsertionResult implements Insertion, Derivation {
     prep: Prepared,
     alphas: readonly number[],
   ) {
-    // The new spline's flat form, when first needed, comes from this insertion (derived).
-    this.spline = madeSpline(prep.degree, knots, points, this);
+    this.spline = spline;
     this.t = t;
     this.position = position;
     this.multiplicityBefore = multiplicityBefore;
@@ -310,11 +308,6 @@ class InsertionResult implements Insertion, Derivation {
     this.changed = changed;
     this.#prep = prep;
     this.#alphas = alphas;
-  }
-
-  /** The flat form of the new spline, from the old one's and the weights. */
-  derived(): Prepared {
-    return inserted(this.#prep, this.position, this.t, this.#alphas);
   }
 
   get grevilleBefore(): number[] {

@@ -75,12 +75,7 @@ interface CacheEntry {
   points: unknown;
   /** Its flat form: the spline is valid (null until `derive` has given it). */
   prepared: Prepared | null;
-  derive: Derivation | null;
-}
-
-/** Where the flat form of a spline the kernel made comes from, when it is first needed. */
-export interface Derivation {
-  derived(): Prepared;
+  derive: (() => Prepared) | null;
 }
 
 /**
@@ -95,7 +90,7 @@ class MadeSpline implements Spline {
     public knots: readonly number[],
     public points: readonly Point[],
     prepared: Prepared | null,
-    derive: Derivation | null,
+    derive: (() => Prepared) | null,
   ) {
     this.#entry = { degree, knots, points, prepared, derive };
   }
@@ -114,7 +109,7 @@ export function madeSpline(
   degree: number,
   knots: readonly number[],
   points: readonly Point[],
-  derive: Derivation,
+  derive: () => Prepared,
 ): Spline {
   return new MadeSpline(degree, knots, points, null, derive);
 }
@@ -196,7 +191,7 @@ function remember(spline: object, entry: CacheEntry): void {
 function resolve(entry: CacheEntry): Prepared {
   let prepared = entry.prepared;
   if (prepared === null) {
-    prepared = entry.prepared = entry.derive!.derived();
+    prepared = entry.prepared = entry.derive!();
     entry.derive = null;
   }
   return prepared;
