@@ -1,22 +1,15 @@
 import { refusal } from "./errors.js";
 import { formatNumber as fmt, formatTimes } from "./format.js";
-import { COORDINATE_LIMIT } from "./bounds.js";
 import { countOf } from "./knots.js";
 import {
   examine,
   findSpan,
   guarded,
-  knotListOf,
   madeSpline,
-  paddedKnots,
   parameterProblem,
   pointAt,
   preparedFrom,
   prepare,
-  recall,
-  recalled,
-  rememberValid,
-  spanOf,
   type KnotFrame,
   type Prepared,
 } from "./prepared.js";
@@ -42,29 +35,26 @@ export interface InsertionWeight {
 /**
  * One knot insertion, with the construction a figure needs to animate it. The construction
  * (`grevilleBefore`, `grevilleAfter`, `weights`) is read through getters, made when first read and
- * then kept: a spread or a JSON copy of an insertion leaves it out, so read it by name.
+ * then kept; those of insertKnot's result are its class's, which a spread or a JSON copy leaves
+ * out: read them by name.
  */
 export interface Insertion {
-  /**
-   * The new spline: the same curve, one more knot and one more control point. Its points off the
-   * changed ones are the old values, and may be the old spline's own arrays (points are values,
-   * never changed: see Spline); the points the insertion made are new arrays.
-   */
-  spline: Spline;
+  /** The new spline: the same curve, one more knot and one more control point. */
+  readonly spline: Spline;
   /** The inserted knot. */
-  t: number;
+  readonly t: number;
   /** 0-based position of t in the new knot vector (after any equal knots already there). */
-  position: number;
+  readonly position: number;
   /** Multiplicity of t before and after. */
-  multiplicityBefore: number;
-  multiplicityAfter: number;
+  readonly multiplicityBefore: number;
+  readonly multiplicityAfter: number;
   /** Gr of the old and of the new knot vector. */
-  grevilleBefore: number[];
-  grevilleAfter: number[];
+  readonly grevilleBefore: number[];
+  readonly grevilleAfter: number[];
   /** One entry per new control point, in order. */
-  weights: InsertionWeight[];
+  readonly weights: InsertionWeight[];
   /** 0-based indices [first, last] of the new points that are true combinations (0 < weight). */
-  changed: [number, number] | null;
+  readonly changed: [number, number] | null;
 }
 
 /** How the messages about t name it. */
@@ -76,80 +66,12 @@ const NEW_KNOT = "of the new knot";
  * the same weights to the control points (Boehm's algorithm). The curve is unchanged; the input
  * is not mutated. t must lie inside the domain and occur fewer than D times.
  *
- * The new spline is built at once, O(n); the construction (`grevilleBefore`, `grevilleAfter`,
- * `weights`) when first read, then kept. The kernel knows the new spline to be valid: it does not check it again
- * when it is used.
+ * The new spline is built at once, O(n), its points all new arrays; the construction
+ * (`grevilleBefore`, `grevilleAfter`, `weights`) when first read, then kept. The kernel knows the
+ * new spline to be valid: it does not check it again when it is used.
  */
 export function insertKnot(spline: Spline, t: number): Insertion {
-  const known = recall(spline);
-  if (known === null) {
-    // Not seen before: checked and inserted into in one pass, the common case; anything else (or
-    // anything wrong) by the checks of `prepare`, which say what.
-    const fresh = insertIntoNew(spline, t);
-    if (fresh !== null) return fresh;
-  }
-  return insertInto(known ?? prepare(spline), t);
-}
-
-/**
- * insertKnot on a spline the kernel has not seen, whose parts `recall` just read: its knots and its
- * points are each read once, checked as `prepare` checks them and written into its flat form (kept:
- * the spline is then known), while the points off the D new ones go into the new polygon as they
- * are. Null, at no cost to correctness, for anything but plain arrays of numbers that make a valid
- * spline and a t that can be inserted: `prepare` then reads the spline again and says what is wrong.
- */
-function insertIntoNew(spline: Spline, t: number): Insertion | null {
-  try {
-    return insertIntoNewUnguarded(spline, t);
-  } catch {
-    // A Proxy that throws, say: `prepare` reads the spline again and says what is wrong.
-    return null;
-  }
-}
-
-function insertIntoNewUnguarded(spline: Spline, t: number): Insertion | null {
-  const { degree, knots, points } = recalled;
-  if (!Array.isArray(knots) || !Array.isArray(points) || typeof t !== "number") return null;
-  const U = paddedKnots(knots, degree);
-  if (U === null) return null;
-  const p = degree as number;
-  const n = U.length - 1 - p;
-  if (points.length !== n || !(t > U[0]! && t < U[U.length - 1]!)) return null;
-  const k = spanOf(U, p, n, t);
-  let before = 0;
-  while (before < p && U[k - before] === t) before++;
-  if (before >= p) return null;
-
-  const first: unknown = points[0];
-  if (!Array.isArray(first) || first.length < 1) return null;
-  const dim = first.length;
-  const P = floats(n * dim);
-  // Old point i goes to the new polygon at i up to k - p, at i + 1 from k on; the D new points
-  // k - p + 1 .. k are combinations (finish).
-  const next = new Array<Point>(n + 1);
-  const L = COORDINATE_LIMIT;
-  for (let i = 0; i < n; i++) {
-    const q: unknown = i === 0 ? first : points[i];
-    if (!Array.isArray(q) || q.length !== dim) return null;
-    if (dim === 2) {
-      const x: unknown = q[0];
-      const y: unknown = q[1];
-      if (!(typeof x === "number" && typeof y === "number" && x >= -L && x <= L && y >= -L && y <= L)) return null;
-      P[2 * i] = x;
-      P[2 * i + 1] = y;
-    } else {
-      for (let c = 0; c < dim; c++) {
-        const x: unknown = q[c];
-        if (!(typeof x === "number" && x >= -L && x <= L)) return null;
-        P[i * dim + c] = x;
-      }
-    }
-    if (i <= k - p) next[i] = q as Point;
-    else if (i >= k) next[i + 1] = q as Point;
-  }
-  const list = knotListOf(U);
-  const prep = rememberValid(spline, recalled, U, list, P, dim);
-  return finish(prep, k, t, before, withKnot(list, k, t), next);
+  return insertInto(prepare(spline), t);
 }
 
 /** insertKnot on a spline whose flat form the kernel has. */
@@ -164,7 +86,7 @@ function insertInto(prep: Prepared, t: number): Insertion {
   }
   if (k < 0 || before >= p) throw refusal(insertionProblem(prep, t)!);
 
-  const knots = withKnot(prep.knots, k, t);
+  const knots = knotsWith(U, k, t);
   // The points off the D new ones k - p + 1 .. k: fresh arrays.
   const points = new Array<Point>(n + 1);
   if (dim === 2) {
@@ -179,8 +101,8 @@ function insertInto(prep: Prepared, t: number): Insertion {
 
 /**
  * The rest of an insertion at span k: the D new points k - p + 1 .. k (the others are in `points`
- * already), their weights, the new spline and the result: below EAGER_BELOW points a plain object
- * with the construction made at once, from EAGER_BELOW on an InsertionResult that makes it when read.
+ * already), their weights, the new spline and the result, an InsertionResult that makes the
+ * construction when it is read.
  */
 function finish(prep: Prepared, k: number, t: number, before: number, knots: number[], points: Point[]): Insertion {
   const { degree: p, dim, U, P } = prep;
@@ -253,29 +175,22 @@ function grevilleAfterInsertion(before: readonly number[], U: Float64Array, k: n
   return xi;
 }
 
-/**
- * A copy of the list of knots with t inserted at position k: a block copy where the browser has one
- * (toSpliced), pushed otherwise; either way a list without holes, which the next insertion copies
- * as a block again.
- */
-function withKnot(knots: readonly number[], k: number, t: number): number[] {
-  if (hasToSpliced)
-    return (knots as unknown as { toSpliced(at: number, remove: number, x: number): number[] }).toSpliced(k, 0, t);
-  const out: number[] = [];
-  for (let i = 0; i < k; i++) out.push(knots[i]!);
-  out.push(t);
-  for (let i = k; i < knots.length; i++) out.push(knots[i]!);
-  return out;
+/** The knots of the padded vector U (b_1 .. b_m at U[1 .. m]) with t inserted at position k, as a plain list. */
+function knotsWith(U: Float64Array, k: number, t: number): number[] {
+  const m = U.length - 2;
+  const knots = new Array<number>(m + 1);
+  for (let i = 0; i < k; i++) knots[i] = U[i + 1]!;
+  knots[k] = t;
+  for (let i = k; i < m; i++) knots[i + 1] = U[i + 1]!;
+  return knots;
 }
-
-const hasToSpliced = typeof (Array.prototype as { toSpliced?: unknown }).toSpliced === "function";
 
 /**
  * The Insertion that insertKnot returns: plain data, and the construction (grevilleBefore,
  * grevilleAfter, weights) as getters of the class, which compute it when first read and then keep
- * it. A getter of the class costs nothing until it is read (a getter of each object cost some 80 ns
- * to define, three of them more than the rest of an insertion at n = 100); so a spread or a JSON
- * copy of an insertion leaves the construction out: read it by name.
+ * it. A getter of the class costs nothing until it is read, where a getter defined on each object
+ * cost some 80 ns (three: about half of an insertion at n = 100, twice one at n = 10). So a spread,
+ * a JSON copy or structuredClone of an insertion leaves the construction out: read it by name.
  */
 class InsertionResult implements Insertion {
   readonly spline: Spline;
@@ -327,8 +242,8 @@ class InsertionResult implements Insertion {
 
 /** The flat form of the spline that inserting t at span k makes, with the insertion's weights, from the old one's. */
 function inserted(prep: Prepared, k: number, t: number, alphas: readonly number[]): Prepared {
-  const { degree: p, n, dim, P } = prep;
-  const knots = withKnot(prep.knots, k, t);
+  const { degree: p, n, dim, U, P } = prep;
+  const knots = knotsWith(U, k, t);
   const Q = floats((n + 1) * dim);
   for (let x = 0; x < (k - p + 1) * dim; x++) Q[x] = P[x]!;
   for (let i = k - p + 1; i <= k; i++) {

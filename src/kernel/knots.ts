@@ -117,14 +117,68 @@ export function inspectKnots(knots: unknown, degree: unknown, options?: unknown)
 }
 
 /**
- * The knots of a plain array read once each into a padded vector, when they form a valid degree-D
- * knot vector in the lecture's convention (exactly what `inspectKnots` accepts without options);
- * null otherwise, and then `inspectKnots` says why.
+ * The knot vectors of the last KNOT_RING splines found valid: a plain array of knots, its degree and
+ * the padded copy the kernel read. A new spline on the same knots (a drag makes one on every pointer
+ * move) has its knots compared with that copy, not checked again.
  */
-export function readValidKnots(knots: readonly unknown[], degree: unknown): Float64Array | null {
-  if (!isDegree(degree)) return null;
-  const read = readPadded(knots, degree);
-  return read instanceof Float64Array && paddedValid ? read : null;
+const KNOT_RING = 8;
+const ringKnots = new Array<unknown>(KNOT_RING).fill(null);
+const ringDegrees = new Array<unknown>(KNOT_RING).fill(0);
+const ringPadded = new Array<Float64Array>(KNOT_RING).fill(new Float64Array(0));
+let ringNext = 0;
+let ringLast = 0;
+
+/**
+ * `inspectKnots` of a spline's knots (the lecture's ends), which remembers the knot vectors it found
+ * valid lately. A plain array among them is read entry by entry and compared with the kernel's copy
+ * (each entry read once, as ever; comparing costs less than checking): the same numbers are the
+ * same valid vector. An array edited since is inspected anew, from what was read (nothing is read
+ * twice).
+ */
+export function inspectSplineKnots(knots: unknown, degree: unknown): KnotInspection {
+  if (!Array.isArray(knots)) return inspectKnots(knots, degree);
+  let r = ringLast;
+  if (ringKnots[r] !== knots || ringDegrees[r] !== degree) r = ringKnots.indexOf(knots);
+  if (r < 0 || ringDegrees[r] !== degree) {
+    const inspection = inspectKnots(knots, degree);
+    if (inspection.U !== null && inspection.problems.length === 0) {
+      ringKnots[ringNext] = knots;
+      ringDegrees[ringNext] = degree;
+      ringPadded[ringNext] = inspection.U;
+      ringLast = ringNext;
+      ringNext = (ringNext + 1) % KNOT_RING;
+    }
+    return inspection;
+  }
+  let read: unknown[];
+  try {
+    const V = ringPadded[r]!;
+    const m: unknown = knots.length;
+    let i = 0;
+    if (m === V.length - 2) {
+      for (; i < m; i++) {
+        const x: unknown = knots[i];
+        const v = V[i + 1]!;
+        // The same number, -0 told from 0.
+        if (x !== v || (x === 0 && 1 / x !== 1 / v)) {
+          read = Array.from(V.subarray(1, i + 1));
+          read.push(x);
+          for (let j = i + 1; j < m; j++) read.push(knots[j]);
+          return inspectKnots(read, degree);
+        }
+      }
+      ringLast = r;
+      return { problems: [], list: null, U: V };
+    }
+    // Another length: read it whole, once, and look at that.
+    // (A length that is no length, from a Proxy: what inspectKnots says of it, without reading it again.)
+    if (!(typeof m === "number" && Number.isSafeInteger(m) && m >= 0)) return inspectKnots({ length: m }, degree);
+    read = [];
+    for (let j = 0; j < m; j++) read.push(knots[j]);
+  } catch {
+    return { problems: [UNREADABLE_KNOTS], list: [], U: null };
+  }
+  return inspectKnots(read, degree);
 }
 
 /** Whether the vector that `readPadded` read last is valid. */

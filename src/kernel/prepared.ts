@@ -2,7 +2,7 @@ import type { FlatBezier } from "./bezier.js";
 import { COORDINATE_LIMIT, coordinateProblem } from "./bounds.js";
 import { refusal } from "./errors.js";
 import { floats, isListLike } from "./util.js";
-import { assertKnots, inspectKnots, knotsProblem, readValidKnots } from "./knots.js";
+import { assertKnots, inspectSplineKnots, knotsProblem } from "./knots.js";
 import { formatApart, formatNumber as fmt } from "./format.js";
 import type { SplineProblem } from "./problems.js";
 import type { Point, Spline } from "./types.js";
@@ -205,61 +205,6 @@ function validExamination(prepared: Prepared): Examination {
 const NOT_A_SPLINE = "A spline needs a degree, a knot vector and control points.";
 const UNREADABLE = "The spline could not be read as a degree, a knot vector and control points.";
 
-/**
- * The three parts of the spline that `recall` read last, when it did not know it: an operation with a
- * pass of its own over a new spline takes them from here, so that each part is read once.
- */
-export const recalled: { degree: unknown; knots: unknown; points: unknown } = {
-  degree: undefined,
-  knots: undefined,
-  points: undefined,
-};
-
-/**
- * What the kernel knows of `spline`, for an operation that reads a new spline in a pass of its own
- * (insertKnot): its flat form, O(1); or null when it has not seen it (its three parts, read once,
- * are then in `recalled`); or undefined when it is no object or cannot be read (`prepare` says why).
- * A spline such a pass finds valid is then remembered with `rememberValid`.
- */
-export function recall(spline: Spline): Prepared | null | undefined {
-  if (typeof spline !== "object" || spline === null) return undefined;
-  let degree: unknown, knots: unknown, points: unknown;
-  try {
-    ({ degree, knots, points } = spline);
-  } catch {
-    return undefined;
-  }
-  const hit = lookup(spline, degree, knots, points);
-  if (hit !== undefined) {
-    lastSpline = spline;
-    lastEntry = hit;
-    return resolve(hit);
-  }
-  recalled.degree = degree;
-  recalled.knots = knots;
-  recalled.points = points;
-  return null;
-}
-
-/**
- * Remembers a spline that an operation's own pass read and found valid (every knot and coordinate
- * checked as `examine` checks them), with its flat form: the padded knots U (and the same as a plain
- * list, the kernel's own) and the points P.
- */
-export function rememberValid(
-  spline: Spline,
-  parts: { degree: unknown; knots: unknown; points: unknown },
-  U: Float64Array,
-  knots: readonly number[],
-  P: Float64Array,
-  dim: number,
-): Prepared {
-  const D = parts.degree as number;
-  const prepared = new PreparedSpline(D, knots, U, P, U.length - 1 - D, dim);
-  remember(spline, { degree: parts.degree, knots: parts.knots, points: parts.points, prepared, derive: null });
-  return prepared;
-}
-
 /** Validates a spline once and returns its flat form; later calls on the same object are O(1). */
 export function prepare(spline: Spline): Prepared {
   let examination: Examination;
@@ -366,18 +311,13 @@ function examineRead(spline: object, degree: unknown, knots: unknown, points: un
 function examineParts(degree: unknown, knots: unknown, points: unknown): Examination {
   const problems: SplineProblem[] = [];
   let frame: KnotFrame | null = null;
-  const known = paddedKnots(knots, degree);
-  if (known !== null) {
-    frame = new PreparedSpline(degree as number, null, known, NO_POINTS, known.length - 1 - (degree as number), 0);
+  const { problems: knotProblems, list, U } = inspectSplineKnots(knots, degree);
+  if (knotProblems.length > 0) {
+    problems.push(knotsProblem(knotProblems));
+  } else if (U !== null) {
+    frame = new PreparedSpline(degree as number, null, U, NO_POINTS, U.length - 1 - (degree as number), 0);
   } else {
-    const { problems: knotProblems, list, U } = inspectKnots(knots, degree);
-    if (knotProblems.length > 0) {
-      problems.push(knotsProblem(knotProblems));
-    } else if (U !== null) {
-      frame = new PreparedSpline(degree as number, null, U, NO_POINTS, U.length - 1 - (degree as number), 0);
-    } else {
-      frame = preparedFrom(degree as number, list!, NO_POINTS, 0);
-    }
+    frame = preparedFrom(degree as number, list!, NO_POINTS, 0);
   }
   if (!Array.isArray(points)) {
     problems.push({ code: "invalid-spline", index: null, message: "The control points must be a list of points." });
@@ -470,69 +410,6 @@ function examineParts(degree: unknown, knots: unknown, points: unknown): Examina
   return { problems: NO_PROBLEMS, frame: prepared, prepared };
 }
 
-/**
- * The knot vectors of the last KNOT_RING splines the kernel checked: a plain array of knots found
- * valid for a degree, with its padded form. A new spline on a knots array seen there (a drag makes a
- * new spline on every pointer move, with the same knots) has its points checked, not its knots. As
- * with a spline, a knots array is a value: edited in place after a check, it is not checked again
- * (a changed length is noticed).
- */
-const KNOT_RING = 8;
-const ringKnots = new Array<unknown>(KNOT_RING).fill(null);
-const ringKnotDegrees = new Array<unknown>(KNOT_RING).fill(0);
-const ringPadded = new Array<Float64Array>(KNOT_RING).fill(new Float64Array(0));
-/** The knots of each entry as a plain list, the kernel's own (made when first needed). */
-const ringLists = new Array<readonly number[] | null>(KNOT_RING).fill(null);
-let knotNext = 0;
-let knotLast = 0;
-
-/**
- * The padded form of a plain array of knots that is a valid degree-D knot vector in the lecture's
- * convention, read once (or remembered from a spline checked before); null when it is not one, or
- * not a plain array: then `inspectKnots` says why, or reads it.
- */
-export function paddedKnots(knots: unknown, degree: unknown): Float64Array | null {
-  try {
-    return paddedKnotsUnguarded(knots, degree);
-  } catch {
-    // A Proxy that throws: inspectKnots says so.
-    return null;
-  }
-}
-
-function paddedKnotsUnguarded(knots: unknown, degree: unknown): Float64Array | null {
-  if (!Array.isArray(knots)) return null;
-  let r = knotLast;
-  if (ringKnots[r] !== knots || ringKnotDegrees[r] !== degree) {
-    r = ringKnots.indexOf(knots);
-    if (r >= 0 && ringKnotDegrees[r] !== degree) r = -1;
-  }
-  if (r >= 0 && knots.length === ringPadded[r]!.length - 2) {
-    knotLast = r;
-    return ringPadded[r]!;
-  }
-  const U = readValidKnots(knots, degree);
-  if (U !== null) {
-    ringKnots[knotNext] = knots;
-    ringKnotDegrees[knotNext] = degree;
-    ringPadded[knotNext] = U;
-    ringLists[knotNext] = null;
-    knotLast = knotNext;
-    knotNext = (knotNext + 1) % KNOT_RING;
-  }
-  return U;
-}
-
-/**
- * The knots of a padded vector U as a plain list that the kernel computes with and never hands out:
- * for a U that `paddedKnots` returned, made once and shared by every spline on those knots.
- */
-export function knotListOf(U: Float64Array): readonly number[] {
-  const r = ringPadded[knotLast] === U ? knotLast : ringPadded.indexOf(U);
-  if (r < 0) return knotsOf(U);
-  return (ringLists[r] ??= knotsOf(U));
-}
-
 /** The problems of a valid spline: none (shared, and never changed). */
 const NO_PROBLEMS: readonly SplineProblem[] = Object.freeze([]);
 const NO_POINTS = new Float64Array(0);
@@ -581,12 +458,11 @@ class PreparedSpline implements Prepared {
   }
 }
 
-/** U without its padding, as a plain array (without holes): the knots b_1 .. b_m. */
+/** U without its padding, as a plain array: the knots b_1 .. b_m. */
 export function knotsOf(U: Float64Array): number[] {
-  // Pushed, not written into new Array(m): a list without holes, which copies as one block.
   const m = U.length - 2;
-  const knots: number[] = [];
-  for (let i = 0; i < m; i++) knots.push(U[i + 1]!);
+  const knots = new Array<number>(m);
+  for (let i = 0; i < m; i++) knots[i] = U[i + 1]!;
   return knots;
 }
 
@@ -627,11 +503,7 @@ export function assertParameter(prep: Prepared, t: number, what = "t"): void {
  * A binary search: O(log m).
  */
 export function findSpan(prep: Prepared, t: number): number {
-  return spanOf(prep.U, prep.degree, prep.n, t);
-}
-
-/** findSpan in the padded vector U of degree D with n control points. */
-export function spanOf(U: Float64Array, degree: number, n: number, t: number): number {
+  const { U, degree, n } = prep;
   let lo = degree;
   let hi = n - 1;
   if (t >= U[hi]!) return hi;

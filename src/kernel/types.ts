@@ -8,10 +8,8 @@ export type Point = readonly number[];
  * coordinates lie within -1e150..1e150 and the domain is at least 1e-300 wide (see bounds.ts).
  *
  * Splines are values: the kernel never mutates one, and it may remember what it learnt about a
- * spline object (validation, its Bezier pieces) for as long as that object lives, and about a knots
- * array of the last few splines it checked (that it is valid for the degree). Build a new spline,
- * with new arrays, rather than editing the arrays of one in place, when the knots or points change;
- * a spline the kernel returns may share arrays that did not change with the spline it came from.
+ * spline object (validation, its Bezier pieces) for as long as that object lives. Build a new
+ * spline, rather than editing the arrays of one in place, when the knots or points change.
  */
 export interface Spline {
   degree: number;

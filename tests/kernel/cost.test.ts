@@ -58,31 +58,32 @@ describe("evaluateMany", () => {
 });
 
 describe("a new spline on knots the kernel has checked", () => {
-  it("has its points checked, not its knots (a drag makes a new spline per move on the same knots)", () => {
+  it("reads each knot once, compared with the kernel's copy (a drag: a new spline per move, the same knots)", () => {
     const { spline, reads } = counted(200);
     insertKnot(spline, 1.5);
-    const afterFirst = reads();
-    // New spline objects on the same knots array, with new points each time: only the points are read.
     for (let i = 0; i < 5; i++) {
       const points = spline.points.map(([x, y]) => [x!, y! + i]);
       const before = reads();
       const ins = insertKnot({ degree: spline.degree, knots: spline.knots, points }, 2.5 + i);
-      expect(reads() - before).toBe(0); // the counted knots array was not read again
+      expect(reads() - before).toBe(spline.knots.length);
       expect(ins.spline.points).toHaveLength(201);
     }
-    expect(afterFirst).toBeGreaterThan(400);
   });
 
-  it("checks the points of such a spline all the same, and notices a knots array of another length", () => {
+  it("notices a knots array edited in place since, and checks the points all the same", () => {
     const knots = [0, 0, 0, 1, 2, 3, 3, 3];
     const points: Point[] = [0, 1, 2, 3, 4, 5].map((x) => [x, x * x]);
-    evaluate({ degree: 3, knots, points }, 1);
+    const before = evaluate({ degree: 3, knots, points }, 1.5);
     expect(() => evaluate({ degree: 3, knots, points: [...points.slice(0, 5), [NaN, 0]] }, 1)).toThrow(SplineError);
-    expect(() => insertKnot({ degree: 3, knots, points: [...points.slice(0, 5), [0, Infinity]] }, 1.5)).toThrow(
-      SplineError,
-    );
     // Another degree is another knot vector: degree 2 needs ends of multiplicity 2.
     expect(() => evaluate({ degree: 2, knots, points: [...points, [6, 36]] }, 1)).toThrow(SplineError);
+    knots[3] = 1.25; // still valid, and another curve
+    const after = evaluate({ degree: 3, knots, points }, 1.5);
+    expect(after).toEqual(evaluate({ degree: 3, knots: [...knots], points }, 1.5));
+    expect(after).not.toEqual(before);
+    knots[3] = 5; // no longer in order
+    expect(() => evaluate({ degree: 3, knots, points }, 1.5)).toThrow(/is smaller than knot 4/);
+    knots[3] = 1;
     knots.push(3);
     expect(() => evaluate({ degree: 3, knots, points: [...points, [6, 36]] }, 1)).toThrow(/occurs 4 times/);
   });

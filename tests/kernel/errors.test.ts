@@ -168,10 +168,9 @@ describe("transformations return new values and never mutate their input", () =>
     const inserted = results[0] as ReturnType<typeof insertKnot>;
     expect(inserted.spline.knots).not.toBe(spline.knots);
     expect(inserted.spline.points).not.toBe(spline.points);
-    // The points the insertion made are new arrays; the others are the old values (perhaps the same arrays).
+    // Every point of the new spline is a new array, equal to the old one where nothing changed.
+    for (const p of inserted.spline.points) expect(spline.points).not.toContain(p);
     const [first, last] = inserted.changed!;
-    const made = inserted.spline.points.slice(first, last + 1);
-    for (const p of made) expect(spline.points).not.toContain(p);
     expect([...inserted.spline.points.slice(0, first), ...inserted.spline.points.slice(last + 1)]).toEqual([
       ...points.slice(0, first),
       ...points.slice(last),
