@@ -349,21 +349,16 @@ function examineParts(degree: unknown, knots: unknown, points: unknown): Examina
   }
   const dim = first.length;
   const P = problems.length === 0 ? floats(n * dim) : null;
+  const limit = COORDINATE_LIMIT;
   for (let i = 0; i < count; i++) {
-    const p: unknown = points[i];
+    // Each point read once: the first was read above.
+    const p: unknown = i === 0 ? first : points[i];
     // The common cases first: an array of finite numbers within the bounds (NaN fails the test too),
     // in the plane, and of any dimension.
     if (dim === 2 && P !== null && Array.isArray(p) && p.length === 2) {
       const x: unknown = p[0];
       const y: unknown = p[1];
-      if (
-        typeof x === "number" &&
-        typeof y === "number" &&
-        x >= -COORDINATE_LIMIT &&
-        x <= COORDINATE_LIMIT &&
-        y >= -COORDINATE_LIMIT &&
-        y <= COORDINATE_LIMIT
-      ) {
+      if (typeof x === "number" && typeof y === "number" && x >= -limit && x <= limit && y >= -limit && y <= limit) {
         P[2 * i] = x;
         P[2 * i + 1] = y;
       } else {
@@ -377,7 +372,7 @@ function examineParts(degree: unknown, knots: unknown, points: unknown): Examina
     if (P !== null && Array.isArray(p) && p.length === dim) {
       for (let c = 0; c < dim; c++) {
         const x: unknown = p[c];
-        if (typeof x === "number" && x >= -COORDINATE_LIMIT && x <= COORDINATE_LIMIT) P[i * dim + c] = x;
+        if (typeof x === "number" && x >= -limit && x <= limit) P[i * dim + c] = x;
         else {
           const problem = coordinateProblem(i, c, x);
           if (problem !== null) problems.push(problem);
