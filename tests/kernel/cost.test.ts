@@ -22,7 +22,8 @@ describe("evaluate validates a spline once, not on every call", () => {
     const { spline, reads } = counted(200);
     evaluate(spline, 1.5);
     const afterFirst = reads();
-    expect(afterFirst).toBeGreaterThan(200); // the first call read and checked everything
+    // The first call read and checked everything, each knot and each point once.
+    expect(afterFirst).toBe(spline.knots.length + spline.points.length);
     for (let i = 0; i < 100; i++) evaluate(spline, (i * 197) / 100);
     evaluateMany(spline, [0, 50, 100, 197]);
     expect(reads()).toBe(afterFirst);
