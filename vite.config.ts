@@ -8,7 +8,8 @@ import { viteSingleFile } from "vite-plugin-singlefile";
  * own, loaded when needed (src/deck/lazySlides.ts). The build runs the slide modules once in Node
  * to write the catalog the deck needs from the start: each slide's title, pages, part, steps and
  * whether it can be edited, and the module that exports it. The dev server imports them all.
- * What the title slide says (its title and `titleWords`) goes to `titlePage`, for firstPaint (below).
+ * What the title slide says (its title and `titleWords`) and the number of slides go to `titlePage`, for
+ * firstPaint (below).
  */
 function slideCatalog(titlePage: TitlePage): Plugin {
   const id = "\0virtual:slides";
@@ -35,6 +36,7 @@ function slideCatalog(titlePage: TitlePage): Plugin {
       for (const e of entries) this.addWatchFile(e.file);
       titlePage.title = String(entries[0]!.info.title);
       titlePage.words = words;
+      titlePage.slides = entries.length;
       // The first slide (the title) comes with the page: a first visit asks for no more code.
       const first = entries[0]!;
       const lines = entries.map((e, i) =>
@@ -51,10 +53,14 @@ function slideCatalog(titlePage: TitlePage): Plugin {
   };
 }
 
-/** What the page shows before its script runs: the title slide's title and its words (01-title.ts). */
+/**
+ * What the page shows before its script runs: the title slide's title and its words (01-title.ts); and how many
+ * slides the deck has, for the script before the first paint (it reads the address as the deck does).
+ */
 interface TitlePage {
   title: string;
   words: { className: string; html: string } | null;
+  slides: number;
 }
 
 /**
@@ -109,10 +115,12 @@ async function catalog(
  * The title slide painted with the page (issue 11). The build writes the title slide's title and words
  * (`titleWords` of its module, which its build() writes too) into index.html's #app, in the deck's markup, so
  * that the first paint shows them where the deck will put them: deck.css's .first-paint lays the stage out as
- * src/deck/stage.ts does, without a script. The deck replaces them when it starts (createChrome). A classic
- * script in the head, src/deck/firstPaint.ts (a file of its own under the Content-Security-Policy, inline in
- * the single file), runs before the first paint: it hides them when the address names another slide or page,
- * hides the bar in an embed, and sets the theme the deck will set. The dev server has none of it.
+ * src/deck/stage.ts does, without a script. The deck replaces them when it starts (createChrome, chrome.ts). A
+ * classic script in the head, src/deck/firstPaint.ts (a file of its own under the Content-Security-Policy, inline
+ * in the single file), runs before the first paint: it reads the address as main.ts does (src/deck/address.ts),
+ * with the number of slides written on the root element (data-slides), hides them when the address names another
+ * slide or page, hides the bar in an embed, and sets the theme the deck will set; deck.css hides the key hint
+ * when it did not run (no key works without a script). The dev server has none of it.
  */
 function firstPaint(first: TitlePage, o: { inline: boolean }): Plugin {
   let root = "";
@@ -139,7 +147,9 @@ function firstPaint(first: TitlePage, o: { inline: boolean }): Plugin {
       async handler(html) {
         const app = '<div id="app"></div>';
         if (first.words === null) throw new Error("The first slide's module exports no titleWords (01-title.ts).");
-        if (!html.includes(app) || !html.includes("<script")) throw new Error(`index.html has no ${app} or script.`);
+        const htmlTag = /<html(?=[\s>])/;
+        if (!html.includes(app) || !html.includes("<script") || !htmlTag.test(html))
+          throw new Error(`index.html has no <html>, ${app} or script.`);
         const { code, fileName } = await script!;
         const page =
           `<div class="first-paint"><div class="bar" aria-hidden="true"></div>` +
@@ -150,7 +160,10 @@ function firstPaint(first: TitlePage, o: { inline: boolean }): Plugin {
         const tag = o.inline ? `<script>${code}</script>` : `<script src="./${fileName}"></script>`;
         // Before the page's other scripts and its stylesheet: it runs as soon as it is there. (Replaced by
         // functions: no "$&" in the code or the words is read as a pattern.)
-        return html.replace("<script", () => `${tag}\n    <script`).replace(app, () => `<div id="app">${page}</div>`);
+        return html
+          .replace(htmlTag, `<html data-slides="${first.slides}"`)
+          .replace("<script", () => `${tag}\n    <script`)
+          .replace(app, () => `<div id="app">${page}</div>`);
       },
     },
   };
@@ -241,7 +254,7 @@ function libConfig(mode: "lib-elements" | "lib-kernel") {
 }
 
 /** The title slide's title and words, found by slideCatalog, written into the page by firstPaint. */
-const first: TitlePage = { title: "", words: null };
+const first: TitlePage = { title: "", words: null, slides: 0 };
 
 export default defineConfig(({ mode }) =>
   mode === "lib-elements" || mode === "lib-kernel"

@@ -3,6 +3,7 @@ import "./styles/deck.css";
 import { createDeck } from "./deck/deck.js";
 import { afterPaint, whenIdle } from "./deck/idle.js";
 import { twoScreens } from "./deck/twoScreens.js";
+import { addressPage, onlyProblem } from "./deck/address.js";
 import { loadAll } from "./deck/lazySlides.js";
 import { loadTex } from "./figures/math.js";
 import { slides } from "virtual:slides";
@@ -11,20 +12,10 @@ const query = new URLSearchParams(location.search);
 const app = document.getElementById("app")!;
 const printRoot = document.getElementById("print")!;
 
-function onlyParam(): { only: number | null; problem: string | null } {
-  const raw = query.get("only");
-  if (raw === null) return { only: null, problem: null };
-  const n = Number(raw);
-  if (!Number.isInteger(n) || n < 1 || n > slides.length) {
-    return {
-      only: null,
-      problem: `"only=${raw}" names no slide: the deck has slides 1 to ${slides.length}. Showing the whole deck.`,
-    };
-  }
-  return { only: n, problem: null };
-}
+// What the address asks for, read as the script before the first paint reads it (address.ts, firstPaint.ts).
+const shown = addressPage(location.search, location.hash, slides.length);
 
-if (query.has("print")) {
+if (shown.page === "print") {
   document.documentElement.classList.add("print-mode");
   app.remove();
   // ?print: every step of every slide; ?print=slides: each slide at its last step; ?print=notes: each
@@ -46,31 +37,29 @@ if (query.has("print")) {
       printRoot.dataset.ready = "true";
     },
   );
-} else if (query.has("presenter") && !query.has("embed")) {
+} else if (shown.page === "presenter") {
   // The presenter view, for the lecturer's own screen (S in the deck opens it): notes and the next
   // step have formulas, so KaTeX and every slide's code first.
   void Promise.all([import("./deck/presenter.js"), loadTex(), loadAll(slides)]).then(([{ createPresenter }]) =>
     createPresenter(app, slides),
   );
 } else {
-  const { only, problem } = onlyParam();
+  const { only } = shown;
   if (only !== null && !/^#\/\d+/.test(location.hash))
     history.replaceState(null, "", `${location.pathname}${location.search}#/${only}`);
-  // The code of the slide the address names comes first (a failure shows on the slide).
-  const named = Number(/^#\/(\d+)/.exec(location.hash)?.[1] ?? only ?? 1);
-  void (slides[named - 1] ?? slides[(only ?? 1) - 1]!)
-    .load()
+  // The code of the slide the deck shows first comes first (a failure shows on the slide).
+  void slides[shown.slide - 1]!.load()
     .catch(() => undefined)
-    .then(() => start(only, problem));
+    .then(() => start(only, onlyProblem(location.search, slides.length)));
 }
 
 function start(only: number | null, problem: string | null): void {
-  const deck = createDeck(app, slides, { embed: query.has("embed"), only });
+  const deck = createDeck(app, slides, { embed: shown.embed, only });
   if (problem !== null) deck.message(problem);
   // In a page's iframe: the messages to and from that page (embed.ts).
   if (window.parent !== window) void import("./deck/embed.js").then((m) => m.connectEmbed(deck));
   // The audience's window follows the presenter's (a deck embedded in a page, or one slide, stands alone).
-  if (!query.has("embed") && only === null) twoScreens(deck, { role: "audience", blankOver: app });
+  if (!shown.embed && only === null) twoScreens(deck, { role: "audience", blankOver: app });
   // KaTeX, the other slides and the print load once the first slide is painted, in idle time, so
   // that the next slide never waits for them (data-preloaded: all is there).
   let print: typeof import("./deck/print.js") | null = null;

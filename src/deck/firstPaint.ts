@@ -5,19 +5,18 @@
  * body is parsed. It says on the root element what the deck will show, so that the first paint shows nothing the
  * deck will not: `data-first-paint` holds "title" (the title slide, on a first visit), "other" (another slide: a
  * deep link, ?only=N), "none" (?print, ?presenter: not the deck), and "embed" (no bar); and the deck's theme is
- * set as the deck will set it (view.ts). Without a script, the page shows the title slide. The deck, once its
- * code is there, replaces the words with the slide itself (main.ts).
+ * set as the deck will set it (view.ts). It reads the address as main.ts does (address.ts), with the deck's number
+ * of slides, which the build writes on the root element (data-slides). Without a script, the page shows the title
+ * slide without its key hint (no key works). When the deck starts, createChrome (chrome.ts) replaces the words
+ * with the slide itself.
  */
-import { initialView, STORAGE_KEY } from "./view.js";
+import { addressPage } from "./address.js";
+import { initialTheme, parseStored, STORAGE_KEY } from "./view.js";
 
 const root = document.documentElement;
-const query = new URLSearchParams(location.search);
-// main.ts: ?print and ?presenter (not embedded) are other pages; ?only=N shows slide N whatever the address says.
-const deck = !query.has("print") && !(query.has("presenter") && !query.has("embed"));
-const only = query.get("only");
-const named = only ?? /^#\/(\d+)/.exec(location.hash)?.[1] ?? "1";
-const shows = !deck ? "none" : Number(named) === 1 ? "title" : "other";
-root.dataset.firstPaint = query.has("embed") && deck ? `${shows} embed` : shows;
+const shown = addressPage(location.search, location.hash, Number(root.dataset.slides));
+const deck = shown.page === "deck";
+root.dataset.firstPaint = !deck ? "none" : `${shown.slide === 1 ? "title" : "other"}${shown.embed ? " embed" : ""}`;
 if (deck) {
   let stored: string | null = null;
   try {
@@ -25,6 +24,6 @@ if (deck) {
   } catch {
     // No storage here (a sandboxed frame): the address's theme, or the system's.
   }
-  const { theme } = initialView(stored, location.search).view;
+  const theme = initialTheme(parseStored(stored), location.search);
   if (theme !== "system") root.dataset.theme = theme;
 }

@@ -88,19 +88,24 @@ export function parseStored(raw: string | null): ViewSettings {
 export const formatStored = (v: ViewSettings): string => JSON.stringify({ theme: v.theme, zoom: v.zoom });
 
 /**
+ * The theme a page opens with: the address's ?theme= where it names one, else the stored one. (A function of its
+ * own: the script before the first paint, firstPaint.ts, needs this and not initialView's words.)
+ */
+export function initialTheme(stored: ViewSettings, search: string): ThemeChoice {
+  return parseTheme(new URLSearchParams(search).get("theme")) ?? stored.theme;
+}
+
+/**
  * The settings a page opens with: the stored ones, with the address's ?theme= over them; and what
  * to tell the reader when the address names no theme.
  */
 export function initialView(stored: string | null, search: string): { view: ViewSettings; problem: string | null } {
-  const view = parseStored(stored);
+  const kept = parseStored(stored);
+  const view = { ...kept, theme: initialTheme(kept, search) };
   const raw = new URLSearchParams(search).get("theme");
-  if (raw === null) return { view, problem: null };
-  const theme = parseTheme(raw);
-  if (theme === null) {
-    const names = THEME_CHOICES.map((c) => c.value).join(", ");
-    return { view, problem: `"theme=${raw.slice(0, 30)}" is no theme: the deck has ${names}.` };
-  }
-  return { view: { ...view, theme }, problem: null };
+  if (raw === null || parseTheme(raw) !== null) return { view, problem: null };
+  const names = THEME_CHOICES.map((c) => c.value).join(", ");
+  return { view, problem: `"theme=${raw.slice(0, 30)}" is no theme: the deck has ${names}.` };
 }
 
 /** Words for the zoom: "1.25 ×". */

@@ -29,8 +29,8 @@ async function boxes(page: Page, within: string): Promise<Boxes> {
 
 const DECK = "section.slide:not([hidden])";
 
-function expectSameBoxes(seen: Boxes, deck: Boxes): void {
-  for (const key of ["title", "author", "hint"] as const)
+function expectSameBoxes(seen: Boxes, deck: Boxes, keys: readonly (keyof Boxes)[] = ["title", "author", "hint"]): void {
+  for (const key of keys)
     seen[key].forEach((v, i) =>
       expect(Math.abs(v - deck[key][i]!), `${key} [x, y, w, h][${i}]`).toBeLessThanOrEqual(1),
     );
@@ -64,6 +64,10 @@ async function held(
   // comes after #app).
   await page.goto(address, { waitUntil: "commit" });
   await page.waitForSelector("#print", { state: "attached" });
+  // The first paint waits for the page's stylesheet: so does what the test looks at.
+  await page.waitForFunction(() =>
+    [...document.querySelectorAll<HTMLLinkElement>("link[rel=stylesheet]")].every((l) => l.sheet !== null),
+  );
   return {
     page,
     errors,
@@ -81,13 +85,21 @@ describe("the title slide painted with the page", () => {
     { width: 1000, height: 900 },
   ]) {
     const size = `${viewport.width}x${viewport.height}`;
-    it(`shows the title slide's words without a script, where the deck puts them (${size})`, async () => {
+    it(`shows the title slide's words without a script, where the deck puts them, no key hint (${size})`, async () => {
       const { page } = await open(deckUrl("index.html"), { viewport, javaScriptEnabled: false, ready: "#print" });
       await expect.poll(() => page.getByRole("heading", { name: TITLE, exact: true }).isVisible()).toBe(true);
       expect(await page.getByText("Milind Sohoni").isVisible()).toBe(true);
+      // No key works without a script: no hint of the keys, only the notice that asks for JavaScript.
+      const hint = page.locator(".first-paint .hint");
+      expect([await hint.count(), await hint.isVisible()]).toEqual([1, false]);
+      const notice = page.locator("noscript");
+      expect([await notice.isVisible(), await notice.textContent()]).toEqual([
+        true,
+        expect.stringMatching(/turn it on/),
+      ]);
       const seen = await boxes(page, ".first-paint");
       await page.screenshot({ path: `${SHOTS}/first-paint-no-script-${size}.png` });
-      expectSameBoxes(seen, await deckBoxes(deckUrl("index.html#/1"), { viewport }));
+      expectSameBoxes(seen, await deckBoxes(deckUrl("index.html#/1"), { viewport }), ["title", "author"]);
     });
   }
 
@@ -115,6 +127,7 @@ describe("the title slide painted with the page", () => {
     for (const [address, bar] of [
       [url("Knot Vector", "/2"), true],
       [deckUrl(`index.html?only=${SLIDE["Option 2"]}`), true],
+      [deckUrl("index.html?only=3"), true],
       [deckUrl(`index.html?embed#/${SLIDE["Knot Vector"]}`), false],
       [deckUrl("index.html?print"), false],
       [deckUrl("index.html?presenter"), false],
@@ -127,6 +140,26 @@ describe("the title slide painted with the page", () => {
         await release();
         expect(await onScreen(page)).toMatchObject({ title: "Knot Vector", step: 2 });
       }
+      await page.context().close();
+    }
+  });
+
+  it("shows the title slide where ?only= or the hash names no slide, as the deck then does", async () => {
+    const past = slides.length + 1;
+    for (const address of [
+      `index.html?only=${past}#/1`,
+      "index.html?only=abc",
+      "index.html?only=0",
+      "index.html?only=",
+      `index.html#/${past}`,
+    ]) {
+      const { page, errors, release } = await held(deckUrl(address));
+      expect(await page.getByRole("heading", { name: TITLE, exact: true }).isVisible(), address).toBe(true);
+      expect(await page.getByText("Milind Sohoni").isVisible(), address).toBe(true);
+      await release();
+      expect(await onScreen(page), address).toMatchObject({ title: TITLE, slide: 1 });
+      expect(await page.getByText(/names no slide|There is no slide/).isVisible(), address).toBe(true);
+      expect(errors, address).toEqual([]);
       await page.context().close();
     }
   });
