@@ -1,7 +1,7 @@
 /**
  * The page that `npm run bench` drags in Chromium: a cubic spline with 1000 control points on
- * non-uniform knots, drawn at full resolution (24 samples per knot span, 24,000 in all) with the
- * deck's own figure toolkit. The curve redraws only what changed, and the kernel recomputes only the
+ * non-uniform knots, drawn exactly (a cubic Bézier segment per knot span) with the deck's own
+ * figure toolkit. The curve redraws only what changed, and the kernel recomputes only the
  * Bezier pieces the moved point acts on (curveLayer's update, through withPoint). For comparison,
  * ?mode=rebuild redraws only what changed but hands the figure a spline it cannot derive from the
  * one it drew (a new knots array on every move), so that the kernel checks it and computes all its

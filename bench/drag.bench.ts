@@ -65,7 +65,7 @@ async function main(): Promise<void> {
       `  ${label.padEnd(36)} handler median ${median(times).toFixed(2)} ms (mean ${mean(times).toFixed(2)}), ` +
         `90th percentile ${quantile(times, 0.9).toFixed(2)} ms; ` +
         `all script ${((after - before) / MOVES).toFixed(2)} ms per move ` +
-        `(${times.length} moves, ${samples.toLocaleString("en")} curve samples)`,
+        `(${times.length} moves, ${samples.toLocaleString("en")} path commands)`,
     );
     await page.close();
   }
