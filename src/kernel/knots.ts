@@ -164,7 +164,10 @@ export function inspectSplineKnots(knots: unknown, degree: unknown): KnotInspect
           read = Array.from(V.subarray(1, i + 1));
           read.push(x);
           for (let j = i + 1; j < m; j++) read.push(knots[j]);
-          return inspectKnots(read, degree);
+          const inspection = inspectKnots(read, degree);
+          // Edited, and valid still: the next spline on it compares with what it holds now.
+          if (inspection.U !== null && inspection.problems.length === 0) ringPadded[r] = inspection.U;
+          return inspection;
         }
       }
       ringLast = r;
