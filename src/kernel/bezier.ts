@@ -1,7 +1,7 @@
 import { SplineError } from "./errors.js";
 import { formatNumber as fmt } from "./format.js";
 import { grevilleUnchecked } from "./greville.js";
-import { insertionWeights, type Insertion } from "./insert.js";
+import { insertionWeights, type Insertion, type InsertionWeight } from "./insert.js";
 import { madeSpline, pointAt, preparedFrom, prepare, rowAt, type Prepared } from "./prepared.js";
 import { floats } from "./util.js";
 import type { Point, Spline } from "./types.js";
@@ -251,6 +251,54 @@ interface State {
  * k_j are the original points, shifted by j. So the D new points of each step are all it needs to
  * keep: any state's polygon is put together from them and the original points in O(n).
  */
+/**
+ * A step of a decoupling, as an Insertion: what the step made (t, where, and the D weights), and
+ * the rest as getters of the class, computed when read (O(n) each, not kept: the trace keeps the
+ * last few splines). Getters of the class cost nothing to make, where getters of each step's own
+ * cost some 700 ns a step: 7 ms to list the 10,000 steps of 5,000 points. So a spread of a step,
+ * as of insertKnot's result, leaves `spline`, `grevilleBefore`, `grevilleAfter` and `weights` out.
+ */
+class DecouplingStep implements Insertion {
+  readonly #trace: Trace;
+  readonly #j: number;
+  readonly #degree: number;
+  readonly #alphas: ArrayLike<number>;
+  readonly multiplicityAfter: number;
+
+  constructor(
+    trace: Trace,
+    j: number,
+    readonly t: number,
+    readonly position: number,
+    readonly multiplicityBefore: number,
+    readonly changed: [number, number] | null,
+    degree: number,
+    alphas: ArrayLike<number>,
+  ) {
+    this.multiplicityAfter = multiplicityBefore + 1;
+    this.#trace = trace;
+    this.#j = j;
+    this.#degree = degree;
+    this.#alphas = alphas;
+  }
+
+  get spline(): Spline {
+    return this.#trace.state(this.#j).spline;
+  }
+
+  get grevilleBefore(): number[] {
+    return [...this.#trace.greville(this.#j - 1)];
+  }
+
+  get grevilleAfter(): number[] {
+    return [...this.#trace.greville(this.#j)];
+  }
+
+  get weights(): InsertionWeight[] {
+    return insertionWeights(this.#trace.greville(this.#j), this.position, this.#degree, this.#alphas);
+  }
+}
+
 class Trace {
   readonly count: number;
   /** The distinct knot values, ends included. */
@@ -339,8 +387,6 @@ class Trace {
 
   /** Step j (1-based) as an Insertion: the little it keeps, and getters for the rest. */
   step(j: number): Insertion {
-    const state = (J: number) => this.state(J).spline;
-    const greville = (J: number) => this.greville(J);
     const k = this.positions[j - 1]!;
     const p = this.prep.degree;
     const alphas = this.alphas.slice((j - 1) * p, j * p);
@@ -351,25 +397,8 @@ class Trace {
       if (first < 0) first = k - p + 1 + r;
       last = k - p + 1 + r;
     }
-    return {
-      t: this.values[j - 1]!,
-      position: k,
-      multiplicityBefore: this.before[j - 1]!,
-      multiplicityAfter: this.before[j - 1]! + 1,
-      changed: first < 0 ? null : [first, last],
-      get spline() {
-        return state(j);
-      },
-      get grevilleBefore() {
-        return [...greville(j - 1)];
-      },
-      get grevilleAfter() {
-        return [...greville(j)];
-      },
-      get weights() {
-        return insertionWeights(greville(j), k, p, alphas);
-      },
-    };
+    const changed: [number, number] | null = first < 0 ? null : [first, last];
+    return new DecouplingStep(this, j, this.values[j - 1]!, k, this.before[j - 1]!, changed, p, alphas);
   }
 
   /** The Greville abscissae after J insertions. */

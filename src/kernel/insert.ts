@@ -34,9 +34,9 @@ export interface InsertionWeight {
 
 /**
  * One knot insertion, with the construction a figure needs to animate it. The construction
- * (`grevilleBefore`, `grevilleAfter`, `weights`) is read through getters, made when first read and
- * then kept; those of insertKnot's result are its class's, which a spread or a JSON copy leaves
- * out: read them by name.
+ * (`grevilleBefore`, `grevilleAfter`, `weights`; and a decoupling step's `spline`) is read through
+ * getters of the result's class, computed when read, which a spread or a JSON copy leaves out: read
+ * them by name.
  */
 export interface Insertion {
   /** The new spline: the same curve, one more knot and one more control point. */

@@ -52,9 +52,11 @@ describe("decouple keeps each step compactly and gives what insertKnot gives", (
       [1, 5, 2],
       [2, 8, 2],
     ]);
+    // Getters of the steps' class, as of insertKnot's result: nothing made per step until read.
     for (const step of run.steps) {
       for (const key of ["spline", "grevilleBefore", "grevilleAfter", "weights"]) {
-        expect(typeof Object.getOwnPropertyDescriptor(step, key)!.get).toBe("function");
+        expect(Object.getOwnPropertyDescriptor(step, key)).toBeUndefined();
+        expect(typeof Object.getOwnPropertyDescriptor(Object.getPrototypeOf(step), key)!.get).toBe("function");
       }
     }
     expect(run.steps[1]!.spline.knots).toEqual([0, 0, 0, 1, 1, 1, 2, 2, 4, 4, 4]);
