@@ -185,6 +185,11 @@ function emOf(svg: SVGSVGElement, text: SVGTextElement): number {
   return px * units * zoom * ratio;
 }
 
+/** A text's length at the label size em: its rendered length scaled from its own font size to em. */
+function lengthAt(t: SVGTextElement, em: number): number {
+  return textLength(t) * (em / (fontSize(t) || em));
+}
+
 /**
  * The width of a text of a figure in the figure's units at the label size it has now (see emOf),
  * and that size (1em); null without layout (nothing to measure).
@@ -193,8 +198,7 @@ export function textWidth(t: SVGTextElement): { width: number; em: number } | nu
   const svg = t.ownerSVGElement;
   if (svg === null || typeof t.getComputedTextLength !== "function") return null;
   const em = emOf(svg, t);
-  const own = fontSize(t) || em;
-  const width = textLength(t) * (em / own);
+  const width = lengthAt(t, em);
   return width > 0 ? { width, em } : null;
 }
 
@@ -202,8 +206,7 @@ export function textWidth(t: SVGTextElement): { width: number; em: number } | nu
 function textBox(t: SVGTextElement): Box | null {
   if (t.textContent === null || t.textContent.trim() === "" || t.ownerSVGElement === null) return null;
   const em = emOf(t.ownerSVGElement, t);
-  const own = fontSize(t) || em;
-  const width = textLength(t) * (em / own);
+  const width = lengthAt(t, em);
   // An offset in em (as labels placed next to something are) or in units.
   const offset = (name: "dx" | "dy") => {
     const v = t.getAttribute(name) ?? "0";
@@ -330,8 +333,7 @@ export function placeLabel(label: SVGTextElement, at: XY, o: LabelSpotOptions): 
     return;
   }
   const em = emOf(svg, label);
-  const own = fontSize(label) || em;
-  const w = textLength(label) * (em / own);
+  const w = lengthAt(label, em);
   const h = 1.2 * em;
   if (!(w > 0)) {
     set(fallback);
