@@ -8,7 +8,16 @@
  */
 import { setFlagsFromString } from "node:v8";
 import { runInNewContext } from "node:vm";
-import { basis, decouple, derivativeAt, evaluate, insertKnot, toBezier, type Spline } from "../src/kernel/index.js";
+import {
+  basis,
+  decouple,
+  derivativeAt,
+  evaluate,
+  insertKnot,
+  toBezier,
+  type Point,
+  type Spline,
+} from "../src/kernel/index.js";
 import { operationPeers, type Answer, type Curve, type Operation, type Runner } from "./peers.js";
 
 /** Parameters each contender cycles through (the same ones, in the same order, for all). */
@@ -17,8 +26,57 @@ const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 21);
 /** Each round of each contender runs at least this long. */
 const ROUND_MS = Number(process.env.BENCH_ROUND_MS ?? 8);
 
+/**
+ * A measure, not a contender: an insertion on plain arrays that keeps two of the kernel's promises,
+ * every knot and point of its input read once and every point of its result a new array, and makes
+ * none of its checks (nor a flat copy, nor the construction). The time that is left between it and
+ * the kernel is what checking a spline the kernel has not seen costs; between it and a peer, what
+ * sharing the old point arrays and checking nothing saves. Plane, degree p, t strictly inside.
+ */
+function uncheckedInsertion(p: number, knots: readonly number[], points: readonly Point[], t: number) {
+  const m = knots.length;
+  const n = points.length;
+  // The new knots, in one pass: t after the knots <= t; k is then t's span in the padded vector.
+  const out = new Array<number>(m + 1);
+  let k = -1;
+  for (let i = 0; i < m; i++) {
+    const x = knots[i]!;
+    if (k < 0 && x > t) {
+      k = i;
+      out[i] = t;
+    }
+    out[k < 0 ? i : i + 1] = x;
+  }
+  // The padded U[j] is knots[j - 1]: out[j - 1] for j <= k, out[j] above.
+  const pts = new Array<Point>(n + 1);
+  let x0 = 0;
+  let y0 = 0;
+  for (let i = 0; i < n; i++) {
+    const q = points[i]!;
+    const x = q[0]!;
+    const y = q[1]!;
+    if (i <= k - p) pts[i] = [x, y];
+    else if (i <= k) {
+      const alpha = (t - out[i - 1]!) / (out[i + p]! - out[i - 1]!);
+      pts[i] = [(1 - alpha) * x0 + alpha * x, (1 - alpha) * y0 + alpha * y];
+    }
+    if (i >= k) pts[i + 1] = [x, y];
+    x0 = x;
+    y0 = y;
+  }
+  return { knots: out, points: pts };
+}
+
 /** The kernel's side of each operation: "new spline" means a new spline object on every call. */
-const kernelOps: Record<Operation, { label: string; make: (c: Curve, ts: Float64Array) => Runner }> = {
+const kernelOps: Record<
+  Operation,
+  {
+    label: string;
+    make: (c: Curve, ts: Float64Array) => Runner;
+    /** Timed and printed beside the contenders, never counted as a peer. */
+    measure?: { name: string; make: (c: Curve, ts: Float64Array) => Runner };
+  }
+> = {
   evaluate: {
     label: "evaluate, one point (same spline)",
     make: (c, ts) => {
@@ -51,6 +109,19 @@ const kernelOps: Record<Operation, { label: string; make: (c: Curve, ts: Float64
           return [spline.knots, spline.points];
         },
       };
+    },
+    measure: {
+      name: "unchecked, new arrays",
+      make: (c, ts) => {
+        const run = (i: number) => uncheckedInsertion(c.degree, c.knots, c.points, ts[i]!);
+        return {
+          call: run,
+          answer: (i) => {
+            const { knots, points } = run(i);
+            return [knots, points];
+          },
+        };
+      },
     },
   },
   insertKnotSame: {
@@ -182,6 +253,9 @@ export function timeOperations(curves: Curve[], rand: () => number): Row[] {
       const ts = parameters(c, rand);
       const contenders: Timed[] = [
         { name: "kernel", peer: false, runner: kernel.make(c, ts), calls: 1, rounds: [] },
+        ...(kernel.measure === undefined
+          ? []
+          : [{ name: kernel.measure.name, peer: false, runner: kernel.measure.make(c, ts), calls: 1, rounds: [] }]),
         ...operationPeers(op).map((p) => ({ name: p.name, peer: true, runner: p.make(c, ts), calls: 1, rounds: [] })),
       ];
       // Agreement first: every peer gives the kernel's answer, to 1e-9 of the curve's size (100).
