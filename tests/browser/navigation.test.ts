@@ -38,6 +38,23 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.context().close();
   });
 
+  it("shows nothing of the next slide while it is drawn unseen before it is shown (not a knot's defect)", async () => {
+    const fd = SLIDE["Free Dimensions"];
+    const { page } = await open(deckUrl(`index.html#/${fd - 1}`));
+    // The next slide is built and drawn in idle time; then it is laid out unseen for a frame, as here.
+    const next = page.locator(`#slide-${fd}`);
+    await next.waitFor({ state: "attached" });
+    await expect.poll(() => next.locator("text.knot-defect").count()).toBeGreaterThan(0);
+    const seen = await next.evaluate((section) => {
+      section.dataset.prerender = "";
+      const shown = [...section.querySelectorAll("*")].filter((el) => getComputedStyle(el).visibility === "visible");
+      delete section.dataset.prerender;
+      return shown.map((el) => `${el.tagName.toLowerCase()}.${el.getAttribute("class") ?? ""}`);
+    });
+    expect(seen).toEqual([]);
+    await page.context().close();
+  });
+
   it("opens every slide and step from a deep link exactly as stepping there shows it", async () => {
     const stepping = await open(deckUrl("index.html#/1"));
     const shape = await deckShape(stepping.page);
