@@ -43,9 +43,11 @@ export function knotField(parent: HTMLElement, o: KnotFieldOptions): KnotField {
       <label for="${id}-text">${o.label ?? "Knot vector"}</label>
       <input id="${id}-text" class="knot-text" type="text" inputmode="decimal" autocomplete="off"
         spellcheck="false" aria-describedby="${id}-msg">
-      <label for="${id}-degree">degree D</label>
-      <input id="${id}-degree" class="knot-degree" type="number" min="1" max="${maxDegree}" step="1"
-        aria-describedby="${id}-msg">
+      <span class="knot-degree-field">
+        <label for="${id}-degree">degree D</label>
+        <input id="${id}-degree" class="knot-degree" type="number" min="1" max="${maxDegree}" step="1"
+          aria-describedby="${id}-msg">
+      </span>
     </div>
     <div class="knot-examples" role="group" aria-label="The lecture's examples"></div>
     <div id="${id}-msg" class="knot-message" role="status" aria-live="polite"></div>`;
@@ -53,6 +55,9 @@ export function knotField(parent: HTMLElement, o: KnotFieldOptions): KnotField {
   const degree = root.querySelector<HTMLInputElement>(".knot-degree")!;
   const message = root.querySelector<HTMLDivElement>(".knot-message")!;
   let shown: KnotVector | null = null;
+  // The field is as wide as what it holds (deck.css, .knot-text: in ch of its monospace type, within the row),
+  // so that a knot vector is read whole; the degree moves to the next line where both do not fit.
+  const fit = () => knots.style.setProperty("--chars", String(Math.max(12, knots.value.length + 1)));
 
   const refuse = (problem: string | null) => {
     const bad = problem !== null;
@@ -74,6 +79,7 @@ export function knotField(parent: HTMLElement, o: KnotFieldOptions): KnotField {
   };
 
   const onInput = () => {
+    fit();
     const v = typed();
     refuse(typeof v === "string" ? v : o.input(v));
   };
@@ -113,6 +119,7 @@ export function knotField(parent: HTMLElement, o: KnotFieldOptions): KnotField {
       }
       knots.value = text(value);
       degree.value = String(value.degree);
+      fit();
     },
   };
 }
