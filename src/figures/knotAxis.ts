@@ -113,7 +113,8 @@ export function knotAxis(g: G, o: KnotAxisOptions): KnotAxis {
       const xi = o.greville === true ? greville(knots, degree) : [];
       const tri = groups(marks, "greville", xi, (e) => {
         e.append("path").attr("d", "M0,0 L-5,9 L5,9 Z");
-        e.append("text").attr("y", 24).attr("text-anchor", "middle");
+        // The name one line under the triangle's base, in ems: clear of it at every label size.
+        e.append("text").attr("y", 9).attr("dy", "1.2em").attr("text-anchor", "middle");
       }).attr("transform", (v) => `translate(${r2(o.x(v))},${y + 26})`);
       tri.select("text").text((v, i) => `ξ${sub(i + 1)}=${formatFraction(v)}`);
     },

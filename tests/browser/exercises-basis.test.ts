@@ -85,7 +85,7 @@ describe("the exercises on locality, basis functions and decoupling", () => {
     expect(await answer(page, "6 5")).toBe(
       "✗ Not yet. Those are the two ends, the wrong way round: give the left end first.",
     );
-    expect(await answer(page, "5")).toBe("That is 1 number; give two, the left end and the right end, such as 1 3.");
+    expect(await answer(page, "5")).toBe("That is 1 number; give two, the left end and the right end, such as 1/2 3.");
     await followShowMe(page, e, seed);
     expect(await on(page, ".knot-text").inputValue()).toBe(`[${p.knots.join(", ")}]`);
     // Pointing at f_i on the slide says its support: the kernel's, the exercise's answer.

@@ -71,7 +71,7 @@ describe("the exercises on knot vectors", () => {
         `continuity is what the defect leaves of the degree D = ${p.degree}.`,
     );
     expect(await answer(page, `C${k}`)).toBe(expected(e, seed, String(k)));
-    expect(await answer(page, "smooth")).toBe('"smooth" is not a continuity: type the k of Cᵏ, such as 1 or C1.');
+    expect(await answer(page, "smooth")).toBe('"smooth" is not a continuity: type the k of Cᵏ, such as 5 or C5.');
     await panel(page).locator(".exercise-hint-button").click();
     expect(await readText(panel(page).locator(".exercise-hint"))).toMatch(/^Hint: Count how often/);
     await followShowMeKnots(page, e, seed, p.knots);

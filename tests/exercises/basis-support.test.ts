@@ -80,7 +80,7 @@ describe("the support of a basis function", () => {
     expect(form.read("1").ok).toBe(false);
     expect(form.read("1 2 3")).toEqual({
       ok: false,
-      message: "That is 3 numbers; give two, the left end and the right end, such as 1 3.",
+      message: "That is 3 numbers; give two, the left end and the right end, such as 1/2 3.",
     });
   });
 

@@ -64,10 +64,10 @@ describe("the continuity at a breakpoint", () => {
     expect(read("C12")).toEqual({ ok: true, value: 12 });
     expect(read("1.5")).toEqual({
       ok: false,
-      message: '"1.5" is not a continuity: type the k of Cᵏ, such as 1 or C1.',
+      message: '"1.5" is not a continuity: type the k of Cᵏ, such as 5 or C5.',
     });
-    expect(read("C")).toEqual({ ok: false, message: '"C" is not a continuity: type the k of Cᵏ, such as 1 or C1.' });
-    expect(read("")).toEqual({ ok: false, message: "Type the continuity: type the k of Cᵏ, such as 1 or C1." });
+    expect(read("C")).toEqual({ ok: false, message: '"C" is not a continuity: type the k of Cᵏ, such as 5 or C5.' });
+    expect(read("")).toEqual({ ok: false, message: "Type the continuity: type the k of Cᵏ, such as 5 or C5." });
     expect(read("D1").ok).toBe(false);
   });
 });

@@ -26,7 +26,7 @@ function readEnds(text: string): Read<number[]> {
       ok: false,
       message:
         `That is ${list.value.length} number${list.value.length === 1 ? "" : "s"}; give two, the left end and the ` +
-        "right end, such as 1 3.",
+        "right end, such as 1/2 3.",
     };
   }
   return { ok: true, value: list.value.map((v) => v.value) };
@@ -57,7 +57,7 @@ export const basisSupportExercise: Exercise<SupportProblem, number[]> = {
   answer: {
     type: "typed",
     label: "[a, b] =",
-    format: "the two ends, such as 1 3",
+    format: "the two ends, such as 1/2 3",
     read: readEnds,
     write: (ends) => ends.map(formatFraction).join(" "),
   },

@@ -79,7 +79,7 @@ export const basisValueExercise: Exercise<BasisValueProblem, Typed> = {
   answer: {
     type: "typed",
     label: "fᵢ(t) =",
-    format: "a fraction, such as 3/8, or decimals",
+    format: "a fraction, such as 2/7, or decimals",
     read: (text) => readTyped(text),
     write: (v) => v.text,
   },

@@ -281,8 +281,9 @@ function bezierPicture(host: HTMLElement, p: BezierProblem): void {
   const [a, b] = pieces(p)[p.piece]!.interval;
   const fig = planeFigure(host, {
     readonly: true,
+    // Low enough that the worked solution fits under it on the stage.
     width: 620,
-    height: 300,
+    height: 230,
     // The points of every such spline lie between 0.9 and 3.1 in height, from 0.5 to 7.5 across.
     box: { x: [0, 8], y: [0.45, 3.55] },
     // Room on the left for the heights' scale.

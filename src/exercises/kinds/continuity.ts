@@ -30,7 +30,7 @@ function asked(p: ContinuityProblem): Breakpoint {
 /** "2", "C2", "c^2", "C^{2}", "C²": the k of C^k. */
 export function readContinuity(text: string): Read<number> {
   const typed = text.trim();
-  const how = "type the k of Cᵏ, such as 1 or C1.";
+  const how = "type the k of Cᵏ, such as 5 or C5.";
   if (typed === "") return { ok: false, message: `Type the continuity: ${how}` };
   const entry = typed
     .replace(/[⁰¹²³⁴⁵⁶⁷⁸⁹]/g, (s) => String(SUPERSCRIPTS.indexOf(s)))
@@ -54,7 +54,7 @@ export const continuityExercise: Exercise<ContinuityProblem, number> = {
   answer: {
     type: "typed",
     label: "k =",
-    format: "a whole number k (1 or C1 both mean C¹)",
+    format: "a whole number k (5 or C5 both mean C⁵)",
     read: readContinuity,
     write: (k) => String(k),
   },

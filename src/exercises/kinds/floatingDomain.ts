@@ -113,7 +113,7 @@ export const floatingDomainExercise: Exercise<KnotProblem, readonly Typed[]> = {
   answer: {
     type: "typed",
     label: "domain =",
-    format: "the start and the end: [1, 5]",
+    format: "the start and the end, such as [1/2, 7/2]",
     read(text) {
       const list = readTypedList(text, "two ends of the domain");
       if (!list.ok) return list;

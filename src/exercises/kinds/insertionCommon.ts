@@ -53,7 +53,7 @@ export function knotsWithT(
   // Room above the stacks for t's name.
   const label = 30;
   const baseline = label + 20 + most * 12;
-  const f = knotFrame(host, { height: baseline + (o.greville === true ? 62 : 32), layers: ["axis", "t"] });
+  const f = knotFrame(host, { height: baseline + (o.greville === true ? 70 : 32), layers: ["axis", "t"] });
   const [a, b] = [o.knots[0]!, o.knots[o.knots.length - 1]!];
   f.x.domain([a, b]);
   knotAxis(f.layer("axis"), { x: f.x, baseline, greville: o.greville === true }).draw(o.knots, o.degree);

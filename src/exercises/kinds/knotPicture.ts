@@ -9,9 +9,10 @@ import type { KnotProblem } from "../problems.js";
 
 export function knotPicture(host: HTMLElement, p: KnotProblem, o: { caption?: string } = {}): void {
   const most = Math.max(...countRuns(p.knots));
-  const f = knotFrame(host, { height: 60 + most * 12, layers: ["axis"] });
+  // Tight above the stacks and room for the values under the axis: the picture leaves the worked solution room.
+  const f = knotFrame(host, { height: 42 + most * 12, layers: ["axis"] });
   f.x.domain([p.knots[0]!, p.knots[p.knots.length - 1]!]);
-  knotAxis(f.layer("axis"), { x: f.x, baseline: 20 + most * 12 }).draw(p.knots, p.degree);
+  knotAxis(f.layer("axis"), { x: f.x, baseline: 10 + most * 12 }).draw(p.knots, p.degree);
   f.describe(o.caption ?? `The knot vector ${knotsTex(p.knots)} on an axis, each knot a stack of dots.`);
 }
 

@@ -73,7 +73,7 @@ export const knotVectorExercise: Exercise<SpaceProblem, number[]> = {
   answer: {
     type: "typed",
     label: "β =",
-    format: "the knots in order, such as 0 0 1/2 3 3",
+    format: "the knots in order, such as 1 1 5/2 9 9",
     read(text) {
       const read = readTypedList(text, "knots");
       return read.ok ? { ok: true, value: read.value.map((t) => t.value) } : read;

@@ -99,7 +99,7 @@ export const subdivisionExercise: Exercise<CornerProblem, readonly Typed[]> = {
   answer: {
     type: "typed",
     label: "new points:",
-    format: "x and y of each: (1/2, 3) (5/4, 2)",
+    format: "x and y of each: (1/2, 5) (9/2, 6)",
     read(text) {
       // A point may be typed as (x, y): the brackets of each are dropped, the numbers kept in order.
       const list = readTypedList(text.replace(/[()]/g, " "), "coordinates");
@@ -311,12 +311,15 @@ const wholes = ([a, b]: readonly [number, number]) => Array.from({ length: b - a
  * No new point: they are the answer.
  */
 export function cornerPicture(host: HTMLElement, p: CornerProblem): void {
-  const pad = 0.6;
+  // Room between the axes and the points for the names of the points: left of the first (its name
+  // goes away from p₂), and under a point at the bottom of a dip (its name goes down).
+  const room = 1.1;
   const f = frame(host, {
+    // Low enough that the worked solution fits under it on the stage.
     width: 620,
-    height: 290,
-    x: [PLANE_BOX.x[0] - pad, PLANE_BOX.x[1] + 0.4],
-    y: [PLANE_BOX.y[0] - pad, PLANE_BOX.y[1] + 0.5],
+    height: 250,
+    x: [PLANE_BOX.x[0] - room, PLANE_BOX.x[1] + 0.4],
+    y: [PLANE_BOX.y[0] - room, PLANE_BOX.y[1] + 0.5],
     label: "",
     layers: ["axes", "leg", "polygon"],
     margin: { top: 10, right: 10, bottom: 34, left: 34 },
