@@ -49,9 +49,22 @@ const COUNTS = Array.from({ length: MAX_POINTS - 1 }, (_, i) => {
 /** The point the last step moves, before the reader has moved one: the middle one. */
 const demoIndex = (ps: readonly XY[]) => Math.floor(ps.length / 2);
 
-/** The control points with the middle one moved up or down (the last step's demonstration). */
+/** How far the last step's demonstration moves the middle point: across the curve, into the open. */
+const DEMO_MOVE = 2.2;
+/**
+ * The control points with the middle one moved down or up (the last step's demonstration): across the curve, so
+ * that it stands clear of the curve and of the dashed curve before, with room for its name.
+ */
 const displaced = (ps: readonly XY[]): XY[] =>
-  ps.map((p, j): XY => (j === demoIndex(ps) ? [p[0], p[1] > 2 ? p[1] - 1.4 : p[1] + 1.4] : p));
+  ps.map((p, j): XY => {
+    if (j !== demoIndex(ps)) return p;
+    const [lo, hi] = PLANE_BOX.y;
+    const y = p[1] > (lo + hi) / 2 ? Math.max(lo + 0.2, p[1] - DEMO_MOVE) : Math.min(hi - 0.2, p[1] + DEMO_MOVE);
+    return [p[0], y];
+  });
+
+/** A point of the curve moved when it moved by more than 10^-DIGITS; else it is the same to DIGITS decimal places. */
+const DIGITS = 12;
 
 /** Where "Add point" puts a new last point: a little to the right, on the other side of the middle. */
 function nextPoint(ps: readonly XY[]): XY {
@@ -70,7 +83,8 @@ export const anIssue = defineSlide({
     Steps: "Option 1: one Bézier curve" draws the curve. "de Casteljau at one point" shows every level of the
     construction at $s = 1/2$: the caption says $n(n+1)/2 = 55$ interpolations per point, 11,055 for the 201
     points drawn. "The cost grows as the square" adds the bar chart, 2 to 24 control points. "Every point pulls
-    on the whole curve" moves the middle point; the dashed curve is where the curve was.
+    on the whole curve" moves the middle point across the curve and names it; the dashed curve is where the curve
+    was, and de Casteljau's construction steps aside. The bar of this curve carries its count.
 
     Ask the room: from 12 to 24 control points, how much more work per point? Answer: 66 against 276 interpolations
     per point (the caption gives them as you add points), about four times: double the points, four times the work.
@@ -119,7 +133,8 @@ export const anIssue = defineSlide({
       y: [0, 1],
       label: "",
       layers: ["bars"],
-      margin: { top: 6, right: 14, bottom: 56, left: 14 },
+      // Room above the tallest bar for the count over this curve's bar.
+      margin: { top: 26, right: 14, bottom: 56, left: 14 },
     });
     const chart = chartFrame.layer("bars");
 
@@ -200,6 +215,18 @@ export const anIssue = defineSlide({
         height: (d) => r2(visible ? cy(0) - cy(d.cost) : 0),
       });
       bars.classed("current", (d) => d.points === n + 1);
+      // This curve's bar carries its count, not only its colour: over its top, ending at its right edge (the bars
+      // to its left are shorter, so the number stays clear of them).
+      chart
+        .selectAll<SVGTextElement, (typeof COUNTS)[number]>("text.chart-current")
+        .data(visible ? COUNTS.filter((d) => d.points === n + 1) : [])
+        .join("text")
+        .attr("class", "chart-label chart-current")
+        .attr("text-anchor", "end")
+        .attr("x", (d) => r2(cx(d.points) + 6))
+        .attr("y", (d) => r2(cy(d.cost)))
+        .attr("dy", "-0.35em")
+        .text((d) => String(d.cost));
       // Under the bars: how many control points (the first, the middle and the last bar), then what they count.
       const base = cy(0);
       const ticks = [2, (2 + MAX_POINTS) / 2, MAX_POINTS];
@@ -237,8 +264,9 @@ export const anIssue = defineSlide({
       const b = evaluateMany(spline, ts);
       let changed = 0;
       for (let i = 0; i <= SAMPLES; i++) {
-        if (Math.hypot(a[2 * i]! - b[2 * i]!, a[2 * i + 1]! - b[2 * i + 1]!) > 1e-12) changed++;
+        if (Math.hypot(a[2 * i]! - b[2 * i]!, a[2 * i + 1]! - b[2 * i + 1]!) > 10 ** -DIGITS) changed++;
       }
+      const still = SAMPLES + 1 - changed;
       // Where the moved point's basis function is positive, the point pulls on the curve.
       const reach = ts.filter((t) => basis(spline.knots, spline.degree, t)[which]! > 0).length;
       ghost.attr(
@@ -249,7 +277,9 @@ export const anIssue = defineSlide({
         changed === 0
           ? "Drag any control point: the dashed curve will keep where the curve was."
           : `Control point ${which + 1} pulls on ${reach} of the ${SAMPLES + 1} points drawn (its basis function ` +
-              `is positive there); ${changed} moved by more than 10⁻¹². Dashed: the curve before.`,
+              `is positive there): ${changed} moved` +
+              (still === 0 ? "" : `, ${still} stayed the same to ${DIGITS} decimal places`) +
+              ". Dashed: the curve before.",
       );
     }
 
@@ -262,7 +292,9 @@ export const anIssue = defineSlide({
       onScreen = shown;
       const n = shown.length - 1;
       curve.draw(bezierSpline(shown));
-      polygon.draw(shown);
+      // The point that pulls is named on the figure, as the caption names it.
+      const which = moved ? movedIndex : demoIndex(p);
+      polygon.draw(shown, { textOf: (i) => (pulling && i === which ? `point ${i + 1}` : null) });
       f.show("curve", step.from("Option 1: one Bézier curve"));
       const construction = deCasteljau(shown, S);
       const perPoint = construction.interpolations;
@@ -278,8 +310,8 @@ export const anIssue = defineSlide({
           "points drawn.",
       );
 
-      // de Casteljau's levels at s = 1/2, from the kernel's construction.
-      const casteljau = step.from("de Casteljau at one point");
+      // de Casteljau's levels at s = 1/2, from the kernel's construction; they step aside for the last step's pull.
+      const casteljau = step.from("de Casteljau at one point") && !pulling;
       const levels = casteljau ? construction.levels.slice(1).map(xys) : [];
       levelsOf.draw(levels);
       levelsLayer
@@ -292,14 +324,15 @@ export const anIssue = defineSlide({
         .attr("cy", (q) => r2(f.y(q[1])));
 
       drawChart(step.from("The cost grows as the square"), n, how.ms);
-      if (pulling) drawPull(shown, moved ? (dragBase ?? shown) : p, moved ? movedIndex : demoIndex(p));
+      if (pulling) drawPull(shown, moved ? (dragBase ?? shown) : p, which);
       else {
         ghost.attr("d", null);
         pull.replaceChildren("");
       }
       f.describe(
         `${step.from("Option 1: one Bézier curve") ? "One Bézier curve" : "A long curve's"} ${p.length} control ` +
-          `points${casteljau ? `; de Casteljau at s = 1/2 takes ${perPoint} interpolations` : ""}.`,
+          `points${casteljau ? `; de Casteljau at s = 1/2 takes ${perPoint} interpolations` : ""}` +
+          `${pulling ? `; point ${which + 1} has moved, the dashed curve is the curve before` : ""}.`,
       );
     };
   },

@@ -3,7 +3,7 @@ import { constrainToBox } from "../figures/constrain.js";
 import { curveLayer } from "../figures/curve.js";
 import { r2 } from "../figures/frame.js";
 import { sub } from "../figures/knotAxis.js";
-import { pieceColour } from "../figures/palette.js";
+import { pieceColour, pieceDash } from "../figures/palette.js";
 import { PLANE_BOX, planeFrame } from "../figures/planeFrame.js";
 import { draggablePoints } from "../figures/points.js";
 import { xy, type XY } from "../figures/xy.js";
@@ -25,6 +25,21 @@ const DEFAULT: readonly XY[] = [
   [7.6, 1.2],
 ];
 const JUNCTIONS = [1, 2];
+/**
+ * How far apart, in pixels, the two tangents at a junction are drawn when they point the same way: each is moved
+ * half of it to its own side, so that two equal tangents show as two lines side by side, not one over the other.
+ */
+const TANGENT_GAP = 8;
+/** From this cosine of the angle between them (about 18°) up to 1, the tangents move apart, up to TANGENT_GAP. */
+const ALIGNED = 0.95;
+
+/** How far the tangents left and right are moved apart: 0 when they point well apart, 1 when they point alike. */
+function alike(left: XY, right: XY): number {
+  const l = Math.hypot(...left) * Math.hypot(...right);
+  if (l < 1e-12) return 0;
+  const cos = (left[0] * right[0] + left[1] * right[1]) / l;
+  return Math.min(1, Math.max(0, (cos - ALIGNED) / (1 - ALIGNED)));
+}
 
 type Continuity = "C1" | "G1" | "C0";
 
@@ -66,8 +81,9 @@ export const option2 = defineSlide({
 
     Steps: "C⁰: shared end points": the last point of $C_1$ is the first of $C_2$, one dot, so dragging can
     never break $C^0$. "The tangents at each junction" draws each piece's end and start tangent (at a third of
-    their length). "C¹ needs collinear neighbours, in proportion" adds the verdicts: in the starting picture, at
-    $p_2$ the tangents agree ($C^1$), at $p_3$ they point different ways (only $C^0$). The button "Make C¹ at
+    their length, dashed like their curves, a few pixels apart so that two equal ones show side by side).
+    "C¹ needs collinear neighbours, in proportion" adds the verdicts: in the starting picture, at $p_2$ the
+    tangents agree ($C^1$), at $p_3$ they point different ways (only $C^0$). The button "Make C¹ at
     p3" mirrors the point before $p_3$ through it.
 
     Ask the room: if the two neighbours of $p_3$ are on one line with it but at different distances, is the join
@@ -92,8 +108,8 @@ export const option2 = defineSlide({
         "C⁰: shared end points",
       ],
       [
-        "At a junction, the end tangent of one piece meets the start tangent of the next (drawn at a third of " +
-          "their length).",
+        "At a junction, the end tangent of one piece meets the start tangent of the next (each dashed like its " +
+          "curve, at a third of its length).",
         "The tangents at each junction",
       ],
       [
@@ -162,23 +178,36 @@ export const option2 = defineSlide({
         ? JUNCTIONS.flatMap((j) => {
             const { left, right } = tangents(p, j);
             const at = p[3 * j]!;
+            // Each piece's tangent is dashed like its curve. Where they point alike, the end tangent moves to one
+            // side and the start one to the other (side), so that both still show; elsewhere both start at the
+            // junction.
+            const apart = alike(left, right);
             return [
-              { from: at, d: left, colour: pieceColour(j - 1), key: `${j}l` },
-              { from: at, d: right, colour: pieceColour(j), key: `${j}r` },
+              { from: at, d: left, piece: j - 1, side: apart, key: `${j}l` },
+              { from: at, d: right, piece: j, side: -apart, key: `${j}r` },
             ];
           })
         : [];
-      // Drawn at a third of their length, so that they fit the figure.
+      /** A tangent's ends in pixels, at a third of its length (so that it fits the figure), moved to its side. */
+      const ends = (a: (typeof arrows)[number]) => {
+        const [x1, y1] = [f.x(a.from[0]), f.y(a.from[1])];
+        const [x2, y2] = [f.x(a.from[0] + a.d[0] / 3), f.y(a.from[1] + a.d[1] / 3)];
+        const len = Math.max(1e-9, Math.hypot(x2 - x1, y2 - y1));
+        const [nx, ny] = [((y1 - y2) / len) * a.side, ((x2 - x1) / len) * a.side];
+        const h = TANGENT_GAP / 2;
+        return { x1: r2(x1 + nx * h), y1: r2(y1 + ny * h), x2: r2(x2 + nx * h), y2: r2(y2 + ny * h) };
+      };
       f.layer("tangents")
         .selectAll<SVGLineElement, (typeof arrows)[number]>("line.tangent")
         .data(arrows, (a) => a.key)
         .join("line")
-        .attr("class", "tangent")
-        .attr("stroke", (a) => a.colour)
-        .attr("x1", (a) => r2(f.x(a.from[0])))
-        .attr("y1", (a) => r2(f.y(a.from[1])))
-        .attr("x2", (a) => r2(f.x(a.from[0] + a.d[0] / 3)))
-        .attr("y2", (a) => r2(f.y(a.from[1] + a.d[1] / 3)));
+        .attr("class", (a) => `tangent ${pieceDash(a.piece)}`)
+        .attr("data-piece", (a) => a.piece + 1)
+        .attr("stroke", (a) => pieceColour(a.piece))
+        .each(function (a) {
+          const e = ends(a);
+          for (const k of ["x1", "y1", "x2", "y2"] as const) this.setAttribute(k, String(e[k]));
+        });
       // Each curve's name off its middle, on the side away from its inner control points.
       const names = [0, 1, 2].map((i) => {
         const mid = xy(evaluate(piece(p, i), 0.5));

@@ -83,7 +83,8 @@ export const piecewisePicture = defineSlide({
         margin: { ...margin, top: 28, bottom: 12 },
         polygon: false,
         order,
-        // The panel's name stands over its axis, where f's panel names α₁: off the curves.
+        // The panel's name stands over the top of its axis, right of it: off the curves and off the tick labels,
+        // which are left of the axis.
         yLabel: "",
         yTicks: 3,
         xTicks: () => [],
@@ -97,10 +98,11 @@ export const piecewisePicture = defineSlide({
       f.layer("name")
         .append("text")
         .attr("class", "axis-name")
-        .attr("text-anchor", "middle")
+        .attr("text-anchor", "start")
         .attr("x", f.x.range()[0]!)
+        .attr("dx", "0.3em")
         .attr("y", f.y.range()[1]!)
-        .attr("dy", "-0.35em")
+        .attr("dy", "-0.45em")
         .text(ORDERS[PANELS[i]!.order]);
     });
     const message = block(figure, "div", { className: "state-message", role: "status" });

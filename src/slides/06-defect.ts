@@ -143,6 +143,45 @@ export const defect = defineSlide({
     });
     const a2 = formatFraction(DEFECT_AT);
     const ts = Array.from({ length: 121 }, (_, i) => X[0] + ((X[1] - X[0]) * i) / 120);
+    /**
+     * The path of t ↦ value(t) over ts, cut where it leaves the plot's y range (each cut at the edge, where the
+     * line between two samples crosses it), so that a piece continued far off ends at the plot, not at the figure.
+     */
+    const withinPlot = (at: readonly number[], value: (t: number) => number): string => {
+      const runs: [number, number][][] = [];
+      let run: [number, number][] = [];
+      const end = () => {
+        if (run.length > 1) runs.push(run);
+        run = [];
+      };
+      const inside = (v: number) => v >= Y[0] && v <= Y[1];
+      /** Where the segment from (t0, v0) to (t1, v1) crosses the edge nearest to v1's side. */
+      const cross = (t0: number, v0: number, t1: number, v1: number): [number, number] => {
+        const edge = v1 > Y[1] || v0 > Y[1] ? Y[1] : Y[0];
+        return [t0 + ((t1 - t0) * (edge - v0)) / (v1 - v0), edge];
+      };
+      at.forEach((t, k) => {
+        const v = value(t);
+        const prev = k === 0 ? null : { t: at[k - 1]!, v: value(at[k - 1]!) };
+        if (inside(v)) {
+          if (prev !== null && !inside(prev.v)) run.push(cross(t, v, prev.t, prev.v));
+          run.push([t, v]);
+        } else if (prev !== null && inside(prev.v)) {
+          run.push(cross(prev.t, prev.v, t, v));
+          end();
+        }
+      });
+      end();
+      return runs
+        .map((r) =>
+          polylinePath(
+            r.length,
+            (k) => f.x(r[k]![0]),
+            (k) => f.y(r[k]![1]),
+          ),
+        )
+        .join("");
+    };
 
     return ({ d: chosen, free }, step) => {
       setting.hidden = step.from("The question");
@@ -150,7 +189,7 @@ export const defect = defineSlide({
       f.show("polygon", dragging);
       legend.textContent =
         "Each cubic goes on past its own interval as a thin dashed line." +
-        (dragging ? " Drag p₂'s free coefficients, the coloured dots; p₁'s, in grey, stay." : "");
+        (dragging ? " Drag p₂'s free coefficients, the filled dots; p₁'s hollow ones stay." : "");
       // The defect shown: 2 before the answer (a C¹ join), 0 for the answer, then the reader's.
       const answer = "The answer: D, and p₁ = p₂";
       const d = step.before(answer) ? 2 : step.is(answer) ? 0 : chosen;
@@ -162,11 +201,7 @@ export const defect = defineSlide({
       const poly = (c: readonly number[][], t: number) => c.reduceRight((acc, cj) => acc * t + cj[0]!, 0);
       const lines = (d === 0 ? [pieces[0]!] : pieces).map((p, i) => ({
         i,
-        d: polylinePath(
-          ts.length,
-          (k) => f.x(ts[k]!),
-          (k) => f.y(poly(p.coefficients, ts[k]!)),
-        ),
+        d: withinPlot(ts, (t) => poly(p.coefficients, t)),
       }));
       f.layer("extension")
         .selectAll<SVGPathElement, (typeof lines)[number]>("path.extension")
@@ -216,7 +251,7 @@ export const defect = defineSlide({
           ? `Defect 0 at α₂ = ${a2}: p₁ and p₂ are one cubic on [${X.join(", ")}].`
           : `Two cubics meeting at α₂ = ${a2} with defect ${d}: their derivatives 0 to ${D - d} agree there, ` +
               `so ${d} coefficient${d === 1 ? "" : "s"} of p₂ ${d === 1 ? "is" : "are"} free` +
-              `${dragging ? " (the highlighted control values, which can be dragged)" : ""}. ` +
+              `${dragging ? " (the filled dots, which can be dragged)" : ""}. ` +
               "Each is drawn dashed beyond its own interval.",
       );
     };

@@ -135,6 +135,9 @@ describe("B-Splines (the title)", () => {
   });
 });
 
+/** k control points at the origin: de Casteljau's count depends only on how many there are. */
+const zeros = (k: number): XY[] => Array.from({ length: k }, (): XY => [0, 0]);
+
 /** The caption under An Issue's figure for k control points, with the kernel's count. */
 function costCaption(k: number): string {
   const c = deCasteljau(
@@ -155,9 +158,11 @@ function pullCaption(before: readonly XY[], after: readonly XY[], which: number)
   const changed = ts.filter((_, i) => Math.hypot(a[2 * i]! - b[2 * i]!, a[2 * i + 1]! - b[2 * i + 1]!) > 1e-12);
   const spline = bezierSpline(after);
   const reach = ts.filter((t) => basis(spline.knots, spline.degree, t)[which]! > 0).length;
+  const still = 201 - changed.length;
   return (
-    `Control point ${which + 1} pulls on ${reach} of the 201 points drawn (its basis function is positive there); ` +
-    `${changed.length} moved by more than 10⁻¹². Dashed: the curve before.`
+    `Control point ${which + 1} pulls on ${reach} of the 201 points drawn (its basis function is positive there): ` +
+    `${changed.length} moved${still === 0 ? "" : `, ${still} stayed the same to 12 decimal places`}. ` +
+    "Dashed: the curve before."
   );
 }
 
@@ -204,6 +209,84 @@ describe("An Issue", () => {
     await page.context().close();
   });
 
+  it("marks this curve's bar with its count, not its colour alone, over it and clear of the other bars", async () => {
+    const { page } = await open(url("An Issue", "/3"));
+    const count = on(page, "text.chart-current");
+    /** The count's box against the bars: over its own bar, and the bars its box touches. */
+    const place = () =>
+      count.evaluate((t) => {
+        const b = t.getBoundingClientRect();
+        const bars = [...(t as SVGTextElement).ownerSVGElement!.querySelectorAll("rect.cost-bar")];
+        const own = bars.find((r) => r.classList.contains("current"))!.getBoundingClientRect();
+        return {
+          over: b.bottom <= own.top + 0.5 && b.right > own.left && b.left < own.right,
+          touched: bars.filter((r) => {
+            const q = r.getBoundingClientRect();
+            return q.height > 0 && q.left < b.right && b.left < q.right && q.top < b.bottom && b.top < q.bottom;
+          }).length,
+        };
+      });
+    await expect.poll(() => count.allTextContents()).toEqual([String(deCasteljau(zeros(11), 0.5).interpolations)]);
+    expect(await place()).toEqual({ over: true, touched: 0 });
+    // With 24 points, the tallest bar's count stays in the chart, over it.
+    const many = Array.from({ length: 24 }, (_, i): XY => [Math.round((0.2 + 0.3 * i) * 1000) / 1000, i % 2 ? 3 : 1]);
+    await page.evaluate((p) => (location.hash = `#/2/3?p=${p}`), writePoints(many));
+    await expect.poll(() => count.allTextContents()).toEqual(["276"]);
+    expect(await place()).toEqual({ over: true, touched: 0 });
+    const inChart = await count.evaluate((t) => {
+      const b = t.getBoundingClientRect();
+      const svg = (t as SVGTextElement).ownerSVGElement!.getBoundingClientRect();
+      return b.top >= svg.top && b.right <= svg.right;
+    });
+    expect(inChart).toBe(true);
+    await page.context().close();
+  });
+
+  it("names the point that pulls on the figure, clear of the curves and the other points", async () => {
+    const { page } = await open(url("An Issue", "/4"));
+    const figure = on(page, ".column-figure svg.figure");
+    const named = on(page, ".column-figure text.point-label");
+    /** What the name's box touches: the curve now, the curve before, other points than its own. */
+    const touches = () =>
+      figure.evaluate((svg) => {
+        const label = svg.querySelector("text.point-label")!.getBoundingClientRect();
+        const inBox = (x: number, y: number) =>
+          x >= label.left && x <= label.right && y >= label.top && y <= label.bottom;
+        const out: string[] = [];
+        for (const p of svg.querySelectorAll<SVGPathElement>("path.curve, path.ghost-curve")) {
+          const m = p.getScreenCTM()!;
+          const length = p.getTotalLength();
+          for (let s = 0; s <= length; s += 2) {
+            const q = new DOMPoint(p.getPointAtLength(s).x, p.getPointAtLength(s).y).matrixTransform(m);
+            if (inBox(q.x, q.y)) {
+              out.push(p.getAttribute("class")!);
+              break;
+            }
+          }
+        }
+        // Its own point is the one it names (the 6th), beside it.
+        for (const c of [...svg.querySelectorAll("circle.handle")].filter((_, i) => i !== 5)) {
+          const r = c.getBoundingClientRect();
+          if (r.left < label.right && label.left < r.right && r.top < label.bottom && label.top < r.bottom)
+            out.push(c.getAttribute("aria-label")!);
+        }
+        return out;
+      });
+    expect(await named.allTextContents()).toEqual(["point 6"]);
+    expect(await pull(page).innerText()).toMatch(/^Control point 6 pulls/);
+    expect(await touches()).toEqual([]);
+    // de Casteljau's construction has stepped aside: nothing of it next to the point.
+    expect(await on(page, ".column-figure circle.value").count()).toBe(0);
+    // The name follows the point the reader moves.
+    await drag(page, POINT, 2, 10, -80);
+    await expect.poll(() => named.allTextContents()).toEqual(["point 3"]);
+    expect(await pull(page).innerText()).toMatch(/^Control point 3 pulls/);
+    // Before the last step no point is named.
+    await page.evaluate(() => (location.hash = "#/2/3"));
+    await expect.poll(() => named.count()).toBe(0);
+    await page.context().close();
+  });
+
   it("adds a point where the figure is clicked, and refuses a 25th", async () => {
     const { page } = await open(url("An Issue"));
     const box = (await on(page, ".column-figure svg.figure").boundingBox())!;
@@ -235,7 +318,7 @@ describe("An Issue", () => {
     expect(shown.filter((_, i) => i !== 5)).toEqual(lecture.filter((_, i) => i !== 5));
     expect(await pull(page).innerText()).toBe(pullCaption(lecture, shown, 5));
     expect(pullCaption(lecture, shown, 5)).toMatch(
-      /^Control point 6 pulls on 199 of the 201 points drawn .*; 199 moved/,
+      /^Control point 6 pulls on 199 of the 201 points drawn .*: 199 moved, 2 stayed the same to 12 decimal places\./,
     );
     await drag(page, POINT, 2, 10, -80);
     await settled(page);
@@ -259,9 +342,9 @@ describe("An Issue", () => {
     ];
     const { page, errors } = await open(url("An Issue", `/4?p=${writePoints(five)}`));
     expect(await caption(page).innerText()).toBe(costCaption(5));
-    // Without moved=1 the last step shows its own move of the middle point: 1 up by 1.4.
+    // Without moved=1 the last step shows its own move of the middle point: 1 up by 2.2, across the curve.
     const shown = (await labels(page)).map(fromLabel);
-    expect(shown).toEqual(five.map((p, i): XY => (i === 2 ? [3, 2.4] : p)));
+    expect(shown).toEqual(five.map((p, i): XY => (i === 2 ? [3, 3.2] : p)));
     expect(await pull(page).innerText()).toBe(pullCaption(five, shown, 2));
     const edited = `#/2/4?p=${writePoints(five)}&moved=1`;
     await page.evaluate((h) => (location.hash = h), edited);
@@ -372,6 +455,45 @@ describe("Option 2", () => {
     expect((await labels(page)).map(fromLabel)).toEqual(g1);
     await expect.poll(() => linkPoints(page)).toEqual(g1);
     expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("draws each tangent dashed like its curve, and two equal tangents side by side, both seen", async () => {
+    const { page } = await open(url("Option 2", "/2"));
+    const dashOf = await on(page, "path.curve").evaluateAll((ps) =>
+      Object.fromEntries(
+        ps.map((p) => [/piece-(\d)/.exec(p.getAttribute("class")!)![1]!, getComputedStyle(p).strokeDasharray]),
+      ),
+    );
+    // The three curves differ by dash pattern, not by colour alone.
+    expect(new Set(Object.values(dashOf)).size).toBe(3);
+    const lines = await on(page, "line.tangent").evaluateAll((ls) =>
+      ls.map((l) => {
+        const m = (l as SVGLineElement).getScreenCTM()!;
+        const at = (x: string, y: string) => {
+          const q = new DOMPoint(Number(l.getAttribute(x)), Number(l.getAttribute(y))).matrixTransform(m);
+          return { x: q.x, y: q.y };
+        };
+        const style = getComputedStyle(l);
+        return {
+          curve: String(Number(l.getAttribute("data-piece")) - 1),
+          dash: style.strokeDasharray,
+          width: parseFloat(style.strokeWidth) * m.a,
+          from: at("x1", "y1"),
+          to: at("x2", "y2"),
+        };
+      }),
+    );
+    // At p₂ the end tangent of C₁ and the start tangent of C₂, at p₃ those of C₂ and C₃.
+    expect(lines.map((l) => l.curve)).toEqual(["0", "1", "1", "2"]);
+    for (const l of lines) expect(l.dash).toBe(dashOf[l.curve]);
+    // At p₂ they agree (C¹): the second runs beside the first, apart by more than a line's width.
+    const [a, b] = [lines[0]!, lines[1]!];
+    const along = [a.to.x - a.from.x, a.to.y - a.from.y];
+    const apart =
+      Math.abs(along[0]! * (b.from.y - a.from.y) - along[1]! * (b.from.x - a.from.x)) /
+      Math.hypot(along[0]!, along[1]!);
+    expect(apart).toBeGreaterThan(1.5 * a.width);
     await page.context().close();
   });
 

@@ -185,6 +185,30 @@ describe("Piece-wise Polynomials: the picture", () => {
     expect(await on(page, "polyline.polygon").first().getAttribute("points")).toBe("");
   });
 
+  it("names each derivative panel clear of its tick labels, on the stage and on a phone", async () => {
+    for (const viewport of [
+      { width: 1280, height: 764 },
+      { width: 390, height: 844 },
+    ]) {
+      const { page } = await open(url(title, "/4"), { viewport });
+      const touching = await on(page, "svg.figure").evaluateAll((svgs) =>
+        svgs.flatMap((svg) => {
+          const name = svg.querySelector("text.axis-name");
+          if (name === null) return [];
+          const b = name.getBoundingClientRect();
+          return [...svg.querySelectorAll("text.tick-y")]
+            .filter((t) => {
+              const r = t.getBoundingClientRect();
+              return r.left < b.right && b.left < r.right && r.top < b.bottom && b.top < r.bottom;
+            })
+            .map((t) => `${name.textContent} on ${t.textContent}`);
+        }),
+      );
+      expect(await on(page, "text.axis-name").allTextContents()).toEqual(["f′", "f″"]);
+      expect(touching, `${viewport.width} px wide`).toEqual([]);
+    }
+  });
+
   it("opens the control values of a link, and refuses a link with too few of them", async () => {
     const edited = [0.6, 2.6, 2, 2.8, 0.4, 1.6, 2.4];
     const { page } = await open(url(title, `/4?v=${edited.join(",")}`));
@@ -281,6 +305,45 @@ describe("Defect", () => {
     await expect.poll(() => setting.isVisible()).toBe(false);
     expect(await readText(on(page, ".column-text p.current"))).toMatch(/^Question: what is the maximum k/);
     expect(errors).toEqual([]);
+  });
+
+  it("ends each dashed continuation at the plot's edge, at every step that draws one", async () => {
+    for (const step of ["", "/1", "/3", "/4"]) {
+      const { page } = await open(url(title, step));
+      const out = await on(page, ".column-figure svg.figure").evaluate((svg) => {
+        const axis = svg.querySelector("line.axis-y")!;
+        const [top, bottom] = [Number(axis.getAttribute("y2")), Number(axis.getAttribute("y1"))];
+        return [...svg.querySelectorAll<SVGPathElement>("path.extension")].map((p) => {
+          const b = p.getBBox();
+          return { top: b.y >= top - 0.5, bottom: b.y + b.height <= bottom + 0.5 };
+        });
+      });
+      expect(out.length, `step ${step}`).toBeGreaterThan(0);
+      expect(out, `step ${step}`).toEqual(out.map(() => ({ top: true, bottom: true })));
+    }
+  });
+
+  it("tells p₂'s free coefficients from p₁'s by their shape, filled or hollow, and says so", async () => {
+    const { page } = await open(url(title, "/4"));
+    const background = await page.evaluate(() => {
+      const probe = document.createElement("div");
+      probe.style.color = "var(--bg)";
+      document.body.append(probe);
+      const c = getComputedStyle(probe).color;
+      probe.remove();
+      return c;
+    });
+    const fills = (selector: string) => on(page, selector).evaluateAll((cs) => cs.map((c) => getComputedStyle(c).fill));
+    const hollow = await fills("circle.handle.fixed");
+    expect(hollow).toHaveLength(4);
+    expect(new Set(hollow)).toEqual(new Set([background]));
+    const filled = await fills("circle.handle.free");
+    expect(filled).toHaveLength(1);
+    expect(filled[0]).not.toBe(background);
+    expect(await on(page, ".caption").first().innerText()).toBe(
+      "Each cubic goes on past its own interval as a thin dashed line. " +
+        "Drag p₂'s free coefficients, the filled dots; p₁'s hollow ones stay.",
+    );
   });
 
   it("shows p₁ = p₂ for the answer", async () => {
