@@ -138,6 +138,8 @@ export const knotVector = defineSlide({
           `${runs.map((r) => `${formatFraction(r.value)} ${r.multiplicity} times`).join(", ")}; ${n} control points.`,
       );
       const bps = breakpoints(knots, degree);
+      // A breakpoint's defect and continuity are what "Breakpoints and their defects" tells: until then, its value.
+      const defects = step.from("Breakpoints and their defects");
       meaning.innerHTML = [
         ["degree", `D = ${degree}`],
         ["length", `m = ${knots.length}`],
@@ -147,8 +149,12 @@ export const knotVector = defineSlide({
           bps.length === 0
             ? "none inside: one polynomial piece"
             : bps
-                .map((b) => `${formatFraction(b.value)}: defect ${b.defect}, so ${tex(`C^{${b.continuity}}`)}`)
-                .join("; "),
+                .map((b) =>
+                  defects
+                    ? `${formatFraction(b.value)}: defect ${b.defect}, so ${tex(`C^{${b.continuity}}`)}`
+                    : formatFraction(b.value),
+                )
+                .join(defects ? "; " : ", "),
         ],
         ["control points", `m − D + 1 = ${knots.length} − ${degree} + 1 = ${n}`],
       ]

@@ -104,6 +104,8 @@ export const grevilleAbscissa = defineSlide({
       const values = bezierValues(n);
       fn.draw(functionSpline({ knots, degree: n }, values), { visible: { polygon, breaks: false } });
       xiMarks(fn.frame.layer("marks"), fn.frame.x, fn.frame.y(0), marks ? xi : [], { first: 0, text: "none" });
+      // Before the ξᵢ the basis plot would be empty axes: it keeps its place, unseen.
+      f.svg.node()!.style.visibility = marks ? "" : "hidden";
       f.show("basis", basisShown);
       f.show("guides", basisShown);
       f.show("names", basisShown);

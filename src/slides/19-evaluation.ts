@@ -44,14 +44,19 @@ export const evaluation = defineSlide({
     t: parameterState(spline, 3),
   },
   layout: { columns: "even", dense: true },
-  build({ text, figure, setAndReplay }) {
+  build({ text, figure, setAndReplay, linkTo }) {
     para(text, "Inputs: the knot vector $A$, the control polygon on $Gr(A)$, the parameter $t$. Output: $f(t)$.");
-    para(
+    const start = para(
       text,
       "$A$ is the knot vector the algorithm works on: it starts as the lecture's " +
-        `$B = [${B.knots.join(",")}]$ (not the $A$ of slide 8) and gains a knot at each insertion.`,
+        `$B = [${B.knots.join(",")}]$ (not the $A$ of `,
       { className: "caption" },
     );
+    // The page by its title, as a link: a slide's number changes when slides come in before it.
+    const knotVector = document.createElement("a");
+    knotVector.href = linkTo("Knot Vector");
+    knotVector.textContent = "Knot Vector";
+    start.append(knotVector, ") and gains a knot at each insertion.");
     const inserting = bullets(
       text,
       [
@@ -172,8 +177,9 @@ export const evaluation = defineSlide({
       } else {
         status.textContent =
           `t = ${formatFraction(t)} is now the Greville abscissa ξ${sub(run.index + 1)}, ` +
-          `so f(t) = q${sub(run.index + 1)} = ${fixed(run.value[0]!)} ` +
-          `(evaluate gives ${fixed(evaluate(spline, t)[0]!)}).`;
+          `so f(t) = q${sub(run.index + 1)} = ${fixed(run.value[0]!)}. ` +
+          `Computed directly from the control values of B, ` +
+          `f(${formatFraction(t)}) = ${fixed(evaluate(spline, t)[0]!)}.`;
       }
       f.describe(`${status.textContent} ${why.textContent}`);
     };

@@ -2,6 +2,9 @@ import { defineSlide } from "../deck/slide.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { casteljauLevels } from "../figures/casteljauLevels.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
+import { keepPlaced, placeLabel } from "../figures/labelSpot.js";
+import type { Frame } from "../figures/frame.js";
+import { groups } from "../figures/groups.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { parameterSlider } from "../figures/parameterSlider.js";
 import { xy, xys, type XY } from "../figures/xy.js";
@@ -16,6 +19,9 @@ const POINTS: readonly XY[] = [
   [5.6, 3.6],
   [7.4, 0.8],
 ];
+/** The two figures' titles: the text and the captions name the figures by them, not by where they are. */
+const BY_INSERTION = "By knot insertion";
+const BY_CASTELJAU = "By de Casteljau's construction";
 /** One step per insertion of t, each one level of de Casteljau's construction. */
 const INSERTIONS = [
   "Insert t once: de Casteljau's first level",
@@ -27,12 +33,12 @@ export const bezierCase = defineSlide({
   title: "The Bézier Case",
   pages: "20",
   notes: `
-    On S = [0,0,0,1,1,1] the evaluation by insertion (left) and de Casteljau's construction (right) side by
-    side, on the same four points. $t$ starts at 0.35.
+    On S = [0,0,0,1,1,1] the evaluation by insertion ("By knot insertion") and de Casteljau's construction ("By
+    de Casteljau's construction") side by side, on the same four points. $t$ starts at 0.35.
 
     Steps: "Insert t once: de Casteljau's first level": the insertion makes 3 new points, de Casteljau's first
     level has 3, and the caption compares them. "Insert t twice: the second level": 2 and 2. "Insert t three
-    times: the point": one point, $f(t)$. Drag $t$ or a point and step again.
+    times: the point": one point, $f(t)$, named on both figures. Drag $t$ or a point and step again.
 
     Ask the room: why do they agree? Answer: on S every Greville abscissa is $i/3$ and the new $\\eta$ falls
     between two neighbours in the ratio $t : 1 - t$, so insertion interpolates each edge at $t$, which is
@@ -54,12 +60,14 @@ export const bezierCase = defineSlide({
     const intro = block(root, "div");
     para(
       intro,
-      "On $S = [0,0,0,1,1,1]$ the evaluation by knot insertion (left) and de Casteljau's construction (right) " +
-        "make the same points, level by level. Drag t or the points.",
+      "On $S = [0,0,0,1,1,1]$ the evaluation by knot insertion and de Casteljau's construction make the same " +
+        "points, level by level. Drag t or the points.",
     );
     const compare = para(intro, "", { className: "caption" });
     const { text: left, figure: right } = columns(root, "even");
-    const shape = { width: 600, height: 340, samplesPerSpan: 80, layers: ["work"] } as const;
+    const shape = { width: 600, height: 340, samplesPerSpan: 80, layers: ["work"], over: ["value"] } as const;
+    para(left, BY_INSERTION, { tag: "h3", className: "caption" }).classList.add("figure-title");
+    para(right, BY_CASTELJAU, { tag: "h3", className: "caption" }).classList.add("figure-title");
     // Both figures show the same points; only the left one takes them in the tab order.
     const fl = planeFigure(left, {
       ...shape,
@@ -95,6 +103,17 @@ export const bezierCase = defineSlide({
       // de Casteljau's levels up to this step, each level's points.
       const levels = dc.levels.slice(1, reached + 1).map((l) => l.map(xy));
       levelsOf.draw(levels);
+      // The last level's one point is f(t): named on both figures, on the side of the curve away from the polygon.
+      const last = reached === INSERTIONS.length;
+      const at = xy(dc.value);
+      const side = dc.levels[1]!.map(xy);
+      const away: XY = [
+        at[0] - side.reduce((a, q) => a + q[0], 0) / side.length,
+        at[1] - side.reduce((a, q) => a + q[1], 0) / side.length,
+      ];
+      const after = ins === null ? [] : xys(ins.spline.points);
+      nameValue(fl.frame, last, at, away, after);
+      nameValue(fr.frame, last, at, away, []);
       if (ins === null) {
         compare.textContent =
           `t = ${formatFraction(t)}. Step through: each insertion of t makes the points of one level ` +
@@ -110,13 +129,41 @@ export const bezierCase = defineSlide({
           `de Casteljau's level ${k} has ${level.length}. They are ${agreement(gap)}.` +
           (level.length === 1 ? ` The last is f(t) = (${fixed(value[0])}, ${fixed(value[1])}).` : "");
       }
+      const named = last ? `, the point f(t) named` : "";
       fl.frame.describe(
-        `Evaluation by insertion on [0,0,0,1,1,1] at t = ${formatFraction(t)}, ` +
-          `after ${k} insertion${k === 1 ? "" : "s"}.`,
+        `${BY_INSERTION} on [0,0,0,1,1,1] at t = ${formatFraction(t)}, ` +
+          `after ${k} insertion${k === 1 ? "" : "s"}${named}.`,
       );
       fr.frame.describe(
-        `de Casteljau's construction at s = ${formatFraction(t)}, ${reached} level${reached === 1 ? "" : "s"} shown.`,
+        `${BY_CASTELJAU} at t = ${formatFraction(t)}, ${reached} level${reached === 1 ? "" : "s"} shown${named}.`,
       );
     };
   },
 });
+
+/**
+ * Names the point f(t) (at, in the plane) on a figure, or nothing (shown false): placed off the curve, the
+ * lines and the points, best in the direction `away` (in the plane). `moving`: points of an insertion still
+ * sliding into place, in the way where they end.
+ */
+function nameValue(f: Frame, shown: boolean, at: XY, away: XY, moving: readonly XY[]): void {
+  const spot: XY = [f.x(at[0]), f.y(at[1])];
+  const [dx, dy] = [f.x(at[0] + away[0]) - spot[0], f.y(at[1] + away[1]) - spot[1]];
+  const length = Math.hypot(dx, dy);
+  const prefer: XY = length > 1e-9 ? [dx / length, dy / length] : [0, 1];
+  const names = groups(f.layer("value"), "value-name", shown ? [at] : [], (g) =>
+    g.append("text").attr("class", "point-label"),
+  )
+    .select<SVGTextElement>("text")
+    .text("f(t)");
+  keepPlaced(f.svg.node(), "value-name", () =>
+    names.each(function () {
+      placeLabel(this, spot, {
+        prefer,
+        clear: 10,
+        skipCircle: (c) => c.closest(".new-points") !== null,
+        points: moving.map((q): [XY, number] => [[f.x(q[0]), f.y(q[1])], 6]),
+      });
+    }),
+  );
+}

@@ -150,7 +150,7 @@ export const simpleGeneralCase = defineSlide({
       x: [1, 2],
       y: [-0.05, 1.05],
       label: "",
-      layers: ["axes", "basis", "coef", "printed"],
+      layers: ["axes", "basis", "coef", "printed", "names"],
       margin: { top: 16, right: 20, bottom: 30, left: 40 },
     });
     axes(f.layer("axes"), {
@@ -160,13 +160,11 @@ export const simpleGeneralCase = defineSlide({
       xTicks: [1, 1.25, 1.5, 1.75, 2],
       yLabel: "coefficient",
     }).draw();
-    para(figure, "Dots: the coefficients from the insertions. Lines: the basis functions f₁, f₂, f₃.", {
-      className: "caption",
-      from: "f(t) in p₁, p₂, p₃",
-    });
+    // Each step's caption says what its marks are, no more: the lines and the printed curve come at the last step.
+    const legend = para(figure, "", { className: "caption", from: "f(t) in p₁, p₂, p₃" });
     para(
       figure,
-      "Corrected: the lecture halves the last term of $p_2$'s coefficient, ${(2-t)(t-1)/2}$ (dashed); then the " +
+      "Corrected: the lecture halves the last term of $p_2$'s coefficient, ${(2-t)(t-1)/2}$; then the " +
         "coefficients would not sum to 1.",
       { from: "f(t) in p₁, p₂, p₃", className: "correction" },
     );
@@ -186,9 +184,11 @@ export const simpleGeneralCase = defineSlide({
       .attr("class", (i) => `basis ${pieceDash(i - 1)}`)
       .attr("stroke", (i) => pieceColour(i - 1))
       .attr("d", (i) => path((_t, k) => fromBasis[k]![i]!));
-    // Each line named where the three are apart (colour is not the only cue).
+    // Each series named where the three are apart (colour is not the only cue): the dots by their control
+    // point, then the lines by their basis function.
     const at = [1.1, 1.5, 1.9];
-    f.layer("basis")
+    const seriesNames = f
+      .layer("names")
       .selectAll("text")
       .data(roles)
       .join("text")
@@ -196,8 +196,7 @@ export const simpleGeneralCase = defineSlide({
       .attr("text-anchor", "middle")
       .attr("x", (i) => r2(f.x(at[i - 1]!)))
       .attr("y", (i) => r2(f.y(basis(UNIT.knots, UNIT.degree, at[i - 1]!)[i]!)))
-      .attr("dy", "-0.6em")
-      .text((i) => `f${sub(i)}`);
+      .attr("dy", "-0.6em");
     const dots = roles.flatMap((i) => ts.flatMap((t, k) => (k % 2 === 0 ? [{ i, t, v: fromInsertion[k]![i]! }] : [])));
     f.layer("coef")
       .selectAll("circle")
@@ -213,6 +212,16 @@ export const simpleGeneralCase = defineSlide({
       .join("path")
       .attr("class", "printed-coefficient")
       .attr("d", () => path(printedP2));
+    // The printed curve named under it, left of the middle, where the lines under it leave room.
+    const gapAt = 1.3;
+    f.layer("printed")
+      .append("text")
+      .attr("class", "curve-name printed-name")
+      .attr("text-anchor", "middle")
+      .attr("x", r2(f.x(gapAt)))
+      .attr("y", r2(f.y(printedP2(gapAt))))
+      .attr("dy", "1.3em")
+      .text("as printed");
     let gap = 0;
     fromInsertion.forEach((v, k) => v.forEach((x, i) => (gap = Math.max(gap, Math.abs(x - fromBasis[k]![i]!)))));
     const sumPrinted = (t: number) => (2 - t) ** 2 / 2 + printedP2(t) + (t - 1) ** 2;
@@ -223,9 +232,17 @@ export const simpleGeneralCase = defineSlide({
     return (_state, step) => {
       const dotted = step.from("f(t) in p₁, p₂, p₃");
       const lined = step.from("The coefficients are the basis functions");
+      // Before the coefficients the plot would be empty axes: it keeps its place, unseen.
+      f.svg.node()!.style.visibility = dotted ? "" : "hidden";
       f.show("coef", dotted);
       f.show("basis", lined);
       f.show("printed", lined);
+      seriesNames.text((i) => (lined ? `f${sub(i)}` : `of p${sub(i)}`));
+      legend.textContent = lined
+        ? "Dots: the coefficients. Lines: the basis functions f₁, f₂, f₃ of p₁, p₂, p₃. " +
+          "Dash-dotted: p₂'s coefficient as the lecture prints it."
+        : `Dots: the coefficients of p₁, p₂, p₃ in f(t), from the insertions, at ${dots.length / roles.length} ` +
+          "values of t.";
       f.describe(
         "The coefficients of p1, p2, p3 in f(t) for t in [1, 2]" +
           (dotted ? ", from the insertions (dots)" : "") +

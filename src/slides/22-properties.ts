@@ -4,11 +4,13 @@ import { r2 } from "../figures/frame.js";
 import { convexHull } from "../figures/hull.js";
 import { knotAxis, sub } from "../figures/knotAxis.js";
 import { knotFrame } from "../figures/knotFrame.js";
+import { keepPlaced, placeLabel } from "../figures/labelSpot.js";
 import { planeFigure } from "../figures/planeFigure.js";
 import { parameterSlider } from "../figures/parameterSlider.js";
 import { xy, type XY } from "../figures/xy.js";
 import { basis, distinctKnots, evaluate, evaluateMany, support, type Spline } from "../kernel/index.js";
 import { B, parameterState, planePoints } from "../lecture/index.js";
+import { groups } from "../figures/groups.js";
 import { block, bullets, para } from "./layout.js";
 
 /** Seven control points in the plane, one per Greville abscissa of B. */
@@ -137,14 +139,21 @@ export const properties = defineSlide({
         .join("polygon")
         .attr("class", "hull")
         .attr("points", (d) => d.map((q) => `${r2(f.x(q[0]))},${r2(f.y(q[1]))}`).join(" "));
-      f.layer("point")
-        .selectAll("circle")
-        .data(convex ? [xy(evaluate(s, t))] : [])
-        .join("circle")
-        .attr("class", "value")
-        .attr("r", 7)
+      // The point f(t), named as the text names it, where nothing is in the way.
+      const value = groups(f.layer("point"), "value-point", convex ? [xy(evaluate(s, t))] : [], (g) => {
+        g.append("circle").attr("class", "value").attr("r", 7);
+        g.append("text").attr("class", "point-label").text("f(t)");
+      });
+      value
+        .select("circle")
         .attr("cx", (q) => r2(f.x(q[0])))
         .attr("cy", (q) => r2(f.y(q[1])));
+      const valueName = value.select<SVGTextElement>("text");
+      keepPlaced(f.svg.node(), "value-name", () =>
+        valueName.each(function (q) {
+          placeLabel(this, [f.x(q[0]), f.y(q[1])], { prefer: [-0.7, -0.7], clear: 12 });
+        }),
+      );
       // Locality: where the curve moved since the drag began, from the samples, against the support.
       let movedText = "";
       let part = "";
@@ -159,7 +168,7 @@ export const properties = defineSlide({
         movedText =
           changed.length === 0
             ? ""
-            : ` Moving p${moved.index + 1} changed the curve for t in [${formatFraction(changed[0]!)}, ` +
+            : ` Moving p${sub(moved.index + 1)} changed the curve for t in [${formatFraction(changed[0]!)}, ` +
               `${formatFraction(changed[changed.length - 1]!)}] (at ${SAMPLES.length} samples); ` +
               `its support is [${formatFraction(lo)}, ${formatFraction(hi)}].`;
       }
@@ -172,11 +181,17 @@ export const properties = defineSlide({
       const first = active[0]! + 1;
       const last = active[active.length - 1]! + 1;
       const sum = w.reduce((x, y) => x + y, 0);
-      status.textContent =
-        `At t = ${formatFraction(t)} the points p${first} to p${last} play a role, with weights ` +
-        `${active.map((i) => w[i]!.toFixed(3)).join(", ")} (they sum to ` +
-        `${Math.abs(sum - 1) < 1e-12 ? "1" : sum.toFixed(3)}).` +
-        movedText;
+      // Before "f(t) is a convex combination", the curve and where t is; which points play a role is that step's.
+      status.textContent = convex
+        ? `At t = ${formatFraction(t)} the points p${sub(first)} to p${sub(last)} play a role, with weights ` +
+          `${active.map((i) => w[i]!.toFixed(3)).join(", ")} (they sum to ` +
+          `${Math.abs(sum - 1) < 1e-12 ? "1" : sum.toFixed(3)}).` +
+          movedText
+        : `The cubic B-spline of B = [${B.knots.join(",")}] and its ${p.length} control points; ` +
+          `t = ${formatFraction(t)}, ` +
+          (t === from || t === to
+            ? `on the knot ${formatFraction(t)}.`
+            : `between the knots ${formatFraction(from)} and ${formatFraction(to)}.`);
       f.describe(`A cubic B-spline on [${B.knots.join(",")}] with ${p.length} control points. ${status.textContent}`);
     };
   },

@@ -19,6 +19,8 @@ import { answer, expected, followShowMe, panel, side, wrongThenRight } from "./e
 import { on, readText, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
+/** A number in subscript digits, as the slides write the index of a point (p₄). */
+const sub = (n: number) => [...String(n)].map((d) => "₀₁₂₃₄₅₆₇₈₉"[Number(d)]).join("");
 
 describe("the exercises on locality, basis functions and decoupling", () => {
   it("which points act at t: off a knot and on one; Properties shows the same points at that t", async () => {
@@ -45,7 +47,10 @@ describe("the exercises on locality, basis functions and decoupling", () => {
       expect(await answer(page, "p2 x")).toBe('Entry 2 ("x") is not a number.');
       await followShowMe(page, e, seed);
       expect(await on(page, ".caption").first().innerText()).toMatch(
-        new RegExp(`^At t = ${formatFraction(p.t)} the points p${right[0]} to p${right[right.length - 1]} play a role`),
+        new RegExp(
+          `^At t = ${formatFraction(p.t)} the points ` +
+            `p${sub(right[0]!)} to p${sub(right[right.length - 1]!)} play a role`,
+        ),
       );
       expect(errors).toEqual([]);
     }

@@ -97,16 +97,22 @@ describe("Knot Vector", () => {
     const rule = on(page, "text", { hasText: "at most D = 3" });
     const defect = on(page, "text", { hasText: "d=1, C²" });
     const ends = () => on(page, ".end-knot").evaluateAll((els) => els.map((e) => e.getAttribute("aria-label")));
+    // The panel under the axis names the breakpoint 2 from the start; its defect only at the step that tells it.
+    const breakpointRow = () => readText(on(page, ".meaning dd").nth(3));
     expect(await rule.isVisible()).toBe(false);
     expect(await ends()).toEqual([]);
+    expect(await breakpointRow()).toBe("2");
     await press(page, "ArrowRight");
     await expect.poll(() => rule.isVisible()).toBe(true);
     expect(await ends()).toEqual([]);
+    expect(await breakpointRow()).toBe("2");
     await press(page, "ArrowRight");
     await expect.poll(ends).toEqual(["knot 0, multiplicity 3", "knot 4, multiplicity 3"]);
     expect(await defect.isVisible()).toBe(false);
+    expect(await breakpointRow()).toBe("2");
     await press(page, "ArrowRight");
     await expect.poll(() => defect.isVisible()).toBe(true);
+    expect(await breakpointRow()).toBe("2: defect 1, so C^{2}");
     // The marks follow the state: degree 2 on [0, 3], its ends twice each, defect 2 at 1.
     await on(page, ".knot-degree").fill("2");
     await on(page, ".knot-text").fill("0 0 1 1 3 3");

@@ -81,6 +81,10 @@ describe("Greville Abscissa", () => {
     );
     // Yet the ticks are already in thirds, where the points will be.
     expect(await on(page, "text.tick-x").allTextContents()).toEqual([...xi, ...xi].map(formatFraction));
+    // The basis plot, which would be empty axes yet, is not shown; it comes with the ξᵢ under its axis.
+    const basisPlot = on(page, "svg.figure").nth(1);
+    expect(await on(page, "svg.figure").first().isVisible()).toBe(true);
+    expect(await basisPlot.isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");
     await expect
       .poll(() => readText(caption))
@@ -88,6 +92,8 @@ describe("Greville Abscissa", () => {
         "The special points of degree 3: \\xi_i = i/3, that is 0, 1/3, 2/3, 1. " +
           "They are not the knots: the knots are only 0 and 1.",
       );
+    expect(await basisPlot.isVisible()).toBe(true);
+    expect(await basisPlot.locator(".xi-mark text").allTextContents()).toEqual(["ξ₀", "ξ₁", "ξ₂", "ξ₃"]);
     expect(await on(page, ".xi-mark text").allTextContents()).toEqual(["ξ₀", "ξ₁", "ξ₂", "ξ₃"]);
     expect(await on(page, ".basis-name text").first().isVisible()).toBe(false);
     await page.keyboard.press("ArrowRight");

@@ -213,20 +213,23 @@ describe("Evaluation, the deck's centrepiece", () => {
   const spline: Spline = { degree: B.degree, knots: B.knots, points: B_VALUES.map((v) => [v]) };
   const why = (page: Page) => on(page, ".eval-why").innerText();
   const status = (page: Page) => on(page, ".eval-status").innerText();
-  /** What the last step says, from the kernel: t is ξᵢ, and f(t) = qᵢ = evaluate(t). */
+  /** What the last step says, from the kernel: t is ξᵢ, f(t) = qᵢ, and f(t) computed directly (in words). */
   const readOff = (t: number) => {
     const run = evaluateByInsertion(spline, t);
     const i = sub(run.index + 1);
     return (
-      `t = ${formatFraction(t)} is now the Greville abscissa ξ${i}, so f(t) = q${i} = ${fixed(run.value[0]!)} ` +
-      `(evaluate gives ${fixed(evaluate(spline, t)[0]!)}).`
+      `t = ${formatFraction(t)} is now the Greville abscissa ξ${i}, so f(t) = q${i} = ${fixed(run.value[0]!)}. ` +
+      `Computed directly from the control values of B, ` +
+      `f(${formatFraction(t)}) = ${fixed(evaluate(spline, t)[0]!)}.`
     );
   };
 
-  it("inserts t until its multiplicity is D, then reads f(t) off the polygon, equal to evaluate", async () => {
+  it("inserts t until its multiplicity is D, then reads f(t) off the polygon, as computed directly", async () => {
     const { page, errors } = await open(url("Evaluation", "/5"));
     expect(await why(page)).toBe("t = 3 occurs nowhere in B = [0,0,0,1,2,2,4,4,4], so it takes D − 0 = 3 insertions.");
     expect(await status(page)).toBe(readOff(3));
+    // The check is said in words: no name of a function of the program.
+    expect(await status(page)).not.toMatch(/evaluate/);
     // The three polygons before the last, fainter, and the value on the last one.
     expect(await on(page, ".history-polygon").count()).toBe(3);
     expect(await on(page, "circle.value").count()).toBe(1);
@@ -239,7 +242,10 @@ describe("Evaluation, the deck's centrepiece", () => {
     // The algorithm's A is a knot vector that grows; it starts as B, and the slide says so.
     const note = on(page, ".column-text .caption");
     expect(await note.locator("annotation").allTextContents()).toEqual(["A", "B = [0,0,0,1,2,2,4,4,4]", "A"]);
-    expect(await note.textContent()).toMatch(/\(not the .*A.* of slide 8\) and gains a knot at each insertion\.$/);
+    expect(await note.textContent()).toMatch(/\(not the .*A.* of Knot Vector\) and gains a knot at each insertion\.$/);
+    // The page it means, named by its title and linked: a number would drift when slides come in before it.
+    const link = note.getByRole("link", { name: "Knot Vector" });
+    expect(await link.getAttribute("href")).toBe(`#/${SLIDE["Knot Vector"]}`);
     const names = async () => (await on(page, ".greville-label").allTextContents()).filter((t) => t !== "");
     expect(await names()).toEqual([]);
     await page.keyboard.press("ArrowRight");
@@ -326,6 +332,54 @@ describe("The Bézier Case", () => {
     await page.context().close();
   });
 
+  it("titles both figures, names f(t) on both at the last level, and says neither left nor right", async () => {
+    const { page, errors } = await open(url("The Bézier Case", "/0"));
+    const titles = on(page, "h3.figure-title");
+    expect(await titles.allInnerTexts()).toEqual(["By knot insertion", "By de Casteljau's construction"]);
+    expect(await on(page, "p").first().innerText()).not.toMatch(/\b(left|right)\b/);
+    const names = on(page, ".value-name text");
+    expect(await names.count()).toBe(0);
+    await page.keyboard.press("ArrowRight");
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => on(page, ".level").count()).toBe(2);
+    expect(await names.count()).toBe(0);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => names.count()).toBe(2);
+    expect(await compare(page)).toMatch(/The last is f\(t\) = /);
+    // In each figure the name f(t) is next to the point f(t), and on no other point.
+    const placed = await on(page, "svg.figure").evaluateAll((svgs) =>
+      svgs.map((svg) => {
+        const name = svg.querySelector<SVGTextElement>(".value-name text")!;
+        const box = name.getBBox();
+        // The point f(t): the one point of de Casteljau's last level, or the one the last insertion made.
+        const dot = svg.querySelector(".level:last-of-type circle, .new-points .q.mixed circle")!;
+        const [cx, cy] = [Number(dot.getAttribute("cx")), Number(dot.getAttribute("cy"))];
+        const hit = [...svg.querySelectorAll("circle:not(.handle-hit)")].filter((c) => {
+          const [x, y, r] = ["cx", "cy", "r"].map((a) => Number(c.getAttribute(a)));
+          return x! + r! > box.x && x! - r! < box.x + box.width && y! + r! > box.y && y! - r! < box.y + box.height;
+        }).length;
+        const far = Math.hypot(box.x + box.width / 2 - cx, box.y + box.height / 2 - cy);
+        return { text: name.textContent, far: far < 60, hit };
+      }),
+    );
+    expect(placed).toEqual([
+      { text: "f(t)", far: true, hit: 0 },
+      { text: "f(t)", far: true, hit: 0 },
+    ]);
+    expect(errors).toEqual([]);
+    await page.context().close();
+
+    // On a phone the figures stand one above the other, each under its own title.
+    const phone = await open(url("The Bézier Case", "/3"), { viewport: { width: 390, height: 844 } });
+    const boxes = async (selector: string) =>
+      Promise.all((await on(phone.page, selector).all()).map(async (l) => (await l.boundingBox())!));
+    const [heads, figures] = [await boxes("h3.figure-title"), await boxes("svg.figure")];
+    expect(heads[0]!.y + heads[0]!.height).toBeLessThanOrEqual(figures[0]!.y);
+    expect(figures[0]!.y + figures[0]!.height).toBeLessThanOrEqual(heads[1]!.y);
+    expect(heads[1]!.y + heads[1]!.height).toBeLessThanOrEqual(figures[1]!.y);
+    await phone.page.context().close();
+  });
+
   it("follows a dragged point in both figures: the last insertion is the curve's point", async () => {
     const { page } = await open(url("The Bézier Case", "/3"));
     const before = await namedPoints(page, "control point");
@@ -394,13 +448,18 @@ describe("A Simple general Case", () => {
 
   it("shows the coefficients as dots with f(t) in p₁, p₂, p₃, then the basis functions and the erratum", async () => {
     const { page } = await open(url("A Simple general Case", "/2"));
+    const plot = on(page, "svg.figure").nth(1);
     const seen = async () => ({
+      plot: await plot.isVisible(),
       dots: await on(page, ".layer-coef circle").first().isVisible(),
       lines: await on(page, "path.basis").first().isVisible(),
       printed: await on(page, ".printed-coefficient").isVisible(),
       correction: await on(page, ".correction").isVisible(),
     });
-    expect(await seen()).toEqual({ dots: false, lines: false, printed: false, correction: false });
+    const legend = () => on(page, ".column-figure .caption").innerText();
+    const names = () => on(page, ".layer-names text").allTextContents();
+    // Before the coefficients, no empty plot: only the knots and the points.
+    expect(await seen()).toEqual({ plot: false, dots: false, lines: false, printed: false, correction: false });
     // Before any insertion the figure shows the knots, t's span and which of the four points play a role there.
     expect(await on(page, "text.point-label").allTextContents()).toEqual(["p₀", "p₁", "p₂", "p₃"]);
     expect(await on(page, ".active-point").count()).toBe(
@@ -411,10 +470,32 @@ describe("A Simple general Case", () => {
     );
     expect(await on(page, ".active-point").count()).toBe(3);
     await page.keyboard.press("ArrowRight");
-    await expect.poll(seen).toEqual({ dots: true, lines: false, printed: false, correction: true });
+    await expect.poll(seen).toEqual({ plot: true, dots: true, lines: false, printed: false, correction: true });
+    // The dots named by their control point; the words tell only of marks there are.
+    expect(await names()).toEqual(["of p₁", "of p₂", "of p₃"]);
+    expect(await legend()).toBe(
+      "Dots: the coefficients of p₁, p₂, p₃ in f(t), from the insertions, at 21 values of t.",
+    );
+    expect(await on(page, ".correction").innerText()).not.toMatch(/dash/);
     await page.keyboard.press("ArrowRight");
-    await expect.poll(seen).toEqual({ dots: true, lines: true, printed: true, correction: true });
+    await expect.poll(seen).toEqual({ plot: true, dots: true, lines: true, printed: true, correction: true });
     expect(await on(page, ".layer-coef circle").count()).toBe(3 * 21);
+    expect(await names()).toEqual(["f₁", "f₂", "f₃"]);
+    expect(await legend()).toMatch(/^Dots: the coefficients\. Lines: the basis functions f₁, f₂, f₃ .*Dash-dotted: /);
+    // The printed coefficient is named, and drawn with a dash and a colour none of the basis functions has.
+    expect(await on(page, ".printed-name").textContent()).toBe("as printed");
+    expect(await on(page, ".printed-name").isVisible()).toBe(true);
+    const look = (selector: string) =>
+      on(page, selector).evaluateAll((els) =>
+        els.map((e) => `${getComputedStyle(e).stroke} / ${getComputedStyle(e).strokeDasharray}`),
+      );
+    const [printed] = await look(".printed-coefficient");
+    const lines = await look("path.basis");
+    expect(lines).toHaveLength(3);
+    for (const line of lines) {
+      expect(printed!.split(" / ")[0]).not.toBe(line.split(" / ")[0]);
+      expect(printed!.split(" / ")[1]).not.toBe(line.split(" / ")[1]);
+    }
     await page.context().close();
   });
 });
@@ -427,7 +508,8 @@ describe("Properties", () => {
     const w = basis(B.knots, B.degree, t);
     const active = w.flatMap((v, i) => (v > 0 ? [i] : []));
     return (
-      `At t = ${formatFraction(t)} the points p${active[0]! + 1} to p${active[active.length - 1]! + 1} play a role, ` +
+      `At t = ${formatFraction(t)} the points p${sub(active[0]! + 1)} to p${sub(active[active.length - 1]! + 1)} ` +
+      `play a role, ` +
       `with weights ${active.map((i) => w[i]!.toFixed(3)).join(", ")} ` +
       `(they sum to ${Math.abs(w.reduce((x, y) => x + y, 0) - 1) < 1e-12 ? "1" : "a number other than 1"}).`
     );
@@ -436,7 +518,7 @@ describe("Properties", () => {
   it("shades the hull of the D + 1 active points and shows that a moved point changes only its support", async () => {
     const { page, errors } = await open(url("Properties", "/2"));
     expect(await captionOf(page)).toBe(roles(2.6));
-    expect(await captionOf(page)).toMatch(/^At t = 13\/5 the points p4 to p7 play a role/);
+    expect(await captionOf(page)).toMatch(/^At t = 13\/5 the points p₄ to p₇ play a role/);
     expect(await on(page, "polygon.hull").count()).toBe(1);
     expect(await on(page, ".active-point").evaluateAll((els) => els.map((e) => e.getAttribute("aria-label")))).toEqual(
       (await namedPoints(page, "p")).slice(3).map((q, i) => label(`p${i + 4}`, q)),
@@ -451,18 +533,57 @@ describe("Properties", () => {
     const [lo, hi] = support(B.knots, B.degree, 0);
     expect([lo, hi]).toEqual([0, 1]);
     expect(await captionOf(page)).toBe(
-      `${roles(2.6)} Moving p1 changed the curve for t in [${formatFraction(changed[0]!)}, ` +
+      `${roles(2.6)} Moving p₁ changed the curve for t in [${formatFraction(changed[0]!)}, ` +
         `${formatFraction(changed[changed.length - 1]!)}] (at 401 samples); its support is [0, 1].`,
     );
     expect(changed[changed.length - 1]!).toBeLessThanOrEqual(hi);
     expect(await on(page, ".moved-part").count()).toBe(1);
     // Every point carries its name on the figure; those that play a role, their weight too.
     const w = basis(B.knots, B.degree, 2.6);
-    expect(await on(page, "text.point-label").allTextContents()).toEqual(
-      w.map((v, i) => (v > 0 ? `p${"₀₁₂₃₄₅₆₇₈₉"[i + 1]}: ${v.toFixed(2)}` : `p${"₀₁₂₃₄₅₆₇₈₉"[i + 1]}`)),
-    );
+    expect(await on(page, "text.point-label").allTextContents()).toEqual([
+      ...w.map((v, i) => (v > 0 ? `p${"₀₁₂₃₄₅₆₇₈₉"[i + 1]}: ${v.toFixed(2)}` : `p${"₀₁₂₃₄₅₆₇₈₉"[i + 1]}`)),
+      "f(t)",
+    ]);
     // The knot axis marks t and shades its span [2, 4).
     expect(await on(page, ".t-label").textContent()).toBe("t = 13/5");
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it("tells at first only the curve and where t is; then names f(t) on the figure, as the text does", async () => {
+    const { page, errors } = await open(url("Properties", "/0"));
+    // Step 0: which points play a role, and with which weights, is the next step's.
+    expect(await captionOf(page)).toBe(
+      "The cubic B-spline of B = [0,0,0,1,2,2,4,4,4] and its 7 control points; t = 13/5, between the knots 2 and 4.",
+    );
+    const name = on(page, ".value-point text");
+    expect(await name.count()).toBe(0);
+    await page.keyboard.press("ArrowRight");
+    await expect.poll(() => captionOf(page)).toBe(roles(2.6));
+    // The point f(t) the bullet speaks of carries its name, next to it, on no other point or name.
+    expect(await name.textContent()).toBe("f(t)");
+    expect(await name.isVisible()).toBe(true);
+    const place = await on(page, "svg.figure")
+      .first()
+      .evaluate((svg) => {
+        const label = svg.querySelector<SVGTextElement>(".value-point text")!.getBBox();
+        const dot = svg.querySelector("circle.value")!;
+        const [cx, cy] = [Number(dot.getAttribute("cx")), Number(dot.getAttribute("cy"))];
+        const meets = (b: DOMRect) =>
+          b.x < label.x + label.width &&
+          label.x < b.x + b.width &&
+          b.y < label.y + label.height &&
+          label.y < b.y + b.height;
+        const others = [...svg.querySelectorAll<SVGGraphicsElement>("circle:not(.handle-hit), text.point-label")];
+        return {
+          near: Math.hypot(label.x + label.width / 2 - cx, label.y + label.height / 2 - cy) < 50,
+          overlaps: others.filter((e) => !e.closest(".value-point") && meets(e.getBBox())).length,
+        };
+      });
+    expect(place).toEqual({ near: true, overlaps: 0 });
+    // The caption writes the points as the figure does: p₄, not p4.
+    expect(await on(page, "text.point-label").allTextContents()).toContain("p₄: 0.23");
+    expect(await captionOf(page)).not.toMatch(/p\d/);
     expect(errors).toEqual([]);
     await page.context().close();
   });
