@@ -1,13 +1,13 @@
 /**
  * `<bspline-decouple>`: a B-spline as Bézier pieces: insert each interior knot until its multiplicity
  * is D (the kernel's decouple trace, one step per insertion), then read off each piece's D + 1
- * Bézier points, every piece in its own colour and dash.
+ * Bézier points, every piece in its own colour and dash (a polygon is never solid: the curve is).
  */
 import { decouple, type Decoupling, type Spline } from "../kernel/index.js";
 import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
-import { pieceColour, pieceDash } from "../figures/palette.js";
+import { pieceColour, polygonDash } from "../figures/palette.js";
 import { SplineElement, type ElementState, type Figure } from "./base.js";
 import { curveFigure, insertionStep, knotStrip } from "./plane.js";
 
@@ -34,7 +34,7 @@ export class BsplineDecouple extends SplineElement {
           .selectAll("polyline")
           .data(last ? d.segments : [])
           .join("polyline")
-          .attr("class", (_seg, i) => `bezier-piece ${pieceDash(i)}`)
+          .attr("class", (_seg, i) => `bezier-piece ${polygonDash(i)}`)
           .attr("fill", "none")
           .attr("stroke", (_seg, i) => pieceColour(i))
           .attr("stroke-width", 3)

@@ -24,3 +24,11 @@ export const DASH_PATTERNS = 4;
 export function pieceDash(i: number): string {
   return `dash-${((i % DASH_PATTERNS) + DASH_PATTERNS) % DASH_PATTERNS}`;
 }
+
+/**
+ * The class of the dash pattern of piece i's control polygon: never solid, so that a polygon never
+ * reads as a curve (curves are solid); neighbouring pieces differ in pattern as well as colour.
+ */
+export function polygonDash(i: number): string {
+  return pieceDash(1 + (((i % (DASH_PATTERNS - 1)) + DASH_PATTERNS - 1) % (DASH_PATTERNS - 1)));
+}

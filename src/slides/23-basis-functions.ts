@@ -1,11 +1,15 @@
 import { defineSlide } from "../deck/slide.js";
 import { basisFigure } from "../figures/basisFigure.js";
+import { peaksOf } from "../figures/basisNames.js";
 import { formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
 import { functionFigure, type FunctionFigure } from "../figures/functionFigure.js";
+import { groups } from "../figures/groups.js";
 import { sub } from "../figures/knotAxis.js";
 import { knotField } from "../figures/knotField.js";
+import { keepPlaced, placeLabel } from "../figures/labelSpot.js";
 import { pieceColour } from "../figures/palette.js";
+import type { XY } from "../figures/xy.js";
 import { basis, dimension, distinctKnots, greville, support } from "../kernel/index.js";
 import { B, SMALL, VALID_EXAMPLES, agreement, functionSpline, knotState } from "../lecture/index.js";
 import { block, para, paras } from "./layout.js";
@@ -175,8 +179,8 @@ export const basisFunctionsAny = defineSlide({
     paras(text, [
       "The same for any knot vector: type one to see all its $m - D + 1$ basis functions.",
       [
-        "They are non-negative, and their sum (dashed) is 1 everywhere: a partition of unity. That is why $f(t)$ " +
-          "is a convex combination of the control points.",
+        "They are non-negative, and their sum (the line marked “sum”) is 1 everywhere: a partition of unity. " +
+          "That is why $f(t)$ is a convex combination of the control points.",
         ALL,
       ],
     ]);
@@ -199,6 +203,7 @@ export const basisFunctionsAny = defineSlide({
       yTicks: [0, 0.5, 1],
       yLabel: "fᵢ",
       under: ["support"],
+      over: ["names"],
       sum: true,
       onFocus: (i) => focus(i),
     });
@@ -225,10 +230,49 @@ export const basisFunctionsAny = defineSlide({
             "and zero elsewhere.";
     }
 
+    /**
+     * Each function's name by its highest point, and the sum's by its line: so that they differ by more than
+     * colour and dash (the palette's patterns repeat after four). Each keeps clear of the names placed before it
+     * and of the curves.
+     */
+    function name(ts: readonly number[], values: readonly (readonly number[])[], sum: boolean): void {
+      const [a, b] = f.x.domain() as [number, number];
+      const peaks = peaksOf(ts, values).map((p) => ({ ...p, text: `f${sub(p.i)}` }));
+      const marks = sum ? [...peaks, { i: -1, x: (a + b) / 2, y: 1, text: "sum" }] : peaks;
+      const texts = groups(f.layer("names"), "basis-name", marks, (g) => g.append("text").attr("class", "point-label"))
+        .select<SVGTextElement>("text")
+        .text((m) => m.text);
+      // Where the curves are, in the figure's units: a name keeps off every one of them.
+      const every = Math.max(1, Math.floor(ts.length / 100));
+      const curves: [XY, number][] = [];
+      for (let k = 0; k < ts.length; k += every) {
+        for (const v of values[k]!) curves.push([[f.x(ts[k]!), f.y(v)], 1.5]);
+        if (sum) curves.push([[f.x(ts[k]!), f.y(values[k]!.reduce((t, v) => t + v, 0))], 1.5]);
+      }
+      const placed = new Set<SVGTextElement>();
+      keepPlaced(f.svg.node(), "basis-names", () => {
+        placed.clear();
+        texts.each(function (m) {
+          // At an end of the domain the function falls away inwards: its name goes beside it, inwards and
+          // down (off the axis, its name, and the sum's line).
+          const end = Math.abs(m.x - a) < 1e-9 ? 1 : Math.abs(m.x - b) < 1e-9 ? -1 : 0;
+          placeLabel(this, [f.x(m.x), f.y(m.y)], {
+            prefer: end === 0 ? [0, -1] : [end, 0.6],
+            clear: 6,
+            points: curves,
+            // Names not placed yet are not in the way: where they were last time does not matter.
+            skip: (t) => t.closest(".basis-name") !== null && !placed.has(t),
+          });
+          placed.add(this);
+        });
+      });
+    }
+
     return (state, step, how) => {
       const { knots, degree } = state.knots;
       field.show(state.knots, how.cause === "load");
-      const { values } = bf.draw(knots, degree, { showSum: step.from(ALL) });
+      const { values, ts } = bf.draw(knots, degree, { showSum: step.from(ALL) });
+      name(ts, values, step.from(ALL));
       count = dimension(knots, degree);
       focus(focused);
       const gap = Math.max(...values.map((v) => Math.abs(v.reduce((s, x) => s + x, 0) - 1)));

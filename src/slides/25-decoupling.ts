@@ -6,7 +6,7 @@ import { groups } from "../figures/groups.js";
 import { insertionLayer } from "../figures/insertionLayer.js";
 import { sub } from "../figures/knotAxis.js";
 import { knotField, type KnotField } from "../figures/knotField.js";
-import { pieceColour, pieceDash } from "../figures/palette.js";
+import { pieceColour, polygonDash } from "../figures/palette.js";
 import { planeFigure, type PlaneFigure } from "../figures/planeFigure.js";
 import { xys, type XY } from "../figures/xy.js";
 import { scaleLinear } from "d3-scale";
@@ -184,9 +184,11 @@ function view(
         piece.append("path").attr("class", "piece-curve");
       });
       g.attr("stroke", (p) => pieceColour(p.i)).attr("color", (p) => pieceColour(p.i));
-      // Each piece its dash pattern too (its curve and its polygon): colour is not the only cue.
-      g.attr("class", (p) => `bezier-piece ${pieceDash(p.i)}`);
-      g.select("polyline").attr("points", (p) => p.points.map(px).join(" "));
+      // Each piece's polygon its dash pattern too (as its interval on the strip): colour is not the only cue.
+      // Its curve is solid, as every curve of the figure: a polygon is dashed, with its points.
+      g.select("polyline")
+        .attr("class", (p) => polygonDash(p.i))
+        .attr("points", (p) => p.points.map(px).join(" "));
       g.select("path.piece-curve").attr("d", (p) =>
         curves
           ? Array.from({ length: 41 }, (_, k) => `${k === 0 ? "M" : "L"}${px(bezierPoint(p.points, k / 40))}`).join("")
@@ -242,7 +244,7 @@ function view(
         .selectAll("line")
         .data(show.intervals ?? [])
         .join("line")
-        .attr("class", (_, i) => `strip-interval ${pieceDash(i)}`)
+        .attr("class", (_, i) => `strip-interval ${polygonDash(i)}`)
         .attr("stroke", (_, i) => pieceColour(i))
         .attr("x1", (d) => r2(t(d[0])))
         .attr("x2", (d) => r2(t(d[1])))

@@ -1,4 +1,5 @@
 import { defineSlide } from "../deck/slide.js";
+import type { Selection } from "d3-selection";
 import { snapValue } from "../figures/constrain.js";
 import { fixed, formatFraction } from "../figures/fraction.js";
 import { r2 } from "../figures/frame.js";
@@ -28,7 +29,7 @@ export const deBoorTableSlide = defineSlide({
   pages: "",
   part: "Beyond the lecture",
   notes: `
-    The evaluation of slide 19 as a table, as C.K. Shene's notes draw it: the cubic on B = [0,0,0,1,2,2,4,4,4],
+    The page "Evaluation" as a table, as C.K. Shene's notes draw it: the cubic on B = [0,0,0,1,2,2,4,4,4],
     $t$ starts at 3. Column 0 holds the $D + 1$ points that play a role; each insertion of $t$ makes the next
     column, one point shorter. The last column is one point: $f(t)$.
 
@@ -41,20 +42,24 @@ export const deBoorTableSlide = defineSlide({
     between two old ones that straddle $t$; a point of the next column needs two neighbours of this one.
 
     Misconception: the table is not a second algorithm. Its cells are the new points of the insertions of
-    slide 19; where $t$ is already a knot (try 2) fewer insertions are needed.
+    "Evaluation"; where $t$ is already a knot (try 2) fewer insertions are needed.
   `,
   steps: [...INSERTIONS, READ],
   state: {
     t: parameterState(spline, 3),
   },
   layout: { columns: "even", dense: true },
-  build({ text, figure, setAndReplay }) {
-    para(
+  build({ text, figure, setAndReplay, linkTo }) {
+    const intro = para(
       text,
-      "The insertions of Evaluation (slide 19) as a table. Column 0: the control points that play a role. " +
-        "Each insertion of $t$ fills the next column, each point from two of the column before, with the " +
-        "insertion's weight $a$:",
+      " as a table. Column 0: the control points that play a role. Each insertion of $t$ fills the next " +
+        "column, each point from two of the column before, with the insertion's weight $a$:",
     );
+    // The page by its title, as a link: a slide's number changes when slides come in before it.
+    const evaluation = document.createElement("a");
+    evaluation.href = linkTo("Evaluation");
+    evaluation.textContent = "Evaluation";
+    intro.prepend("The insertions of ", evaluation);
     para(text, "$p_i^r = (1 - a)\\, p_{i-1}^{r-1} + a\\, p_i^{r-1}$");
     const table = block(text, "table", { className: "de-boor-table" });
     const how = para(text, "", { className: "caption" });
@@ -132,21 +137,46 @@ export const deBoorTableSlide = defineSlide({
         .attr("x2", ([, b]) => r2(f.x(b!.abscissa)))
         .attr("y2", ([, b]) => r2(f.y(b!.point[0]!)));
       how.textContent = cell === undefined ? says : made(cell);
-      labels();
     }
 
-    /** The names on the figure: the newest column's, and the lit point's. */
-    function labels(): void {
-      const texts = f.layer("cells").selectAll<SVGTextElement, DeBoorCell>("text");
-      texts.text((c) => (c.column === shown || cellKey(c) === lit ? nameOf(c) : ""));
-      keepPlaced(f.svg.node(), "de-boor-cells", () =>
-        texts.each(function (c) {
-          if (this.textContent !== "")
-            placeLabel(this, [f.x(c.abscissa), f.y(c.point[0]!)], { prefer: [0, -1], clear: 10 });
-          // An empty label keeps no place: the same markup however the step was reached.
-          else for (const a of ["x", "y", "text-anchor", "dominant-baseline"]) this.removeAttribute(a);
-        }),
-      );
+    /**
+     * Where a point's name would best go. The points of the columns after the first lie close together, round
+     * the curve: column 1's names below them, the later columns' above, so that neighbouring columns' names do
+     * not meet. A point of column 0 (a control point) is named away from its neighbours in the column: above a
+     * peak, below a valley.
+     */
+    function above(c: DeBoorCell): boolean {
+      if (c.column > 0) return c.column > 1;
+      const column = run!.columns[0]!;
+      const near = [column[c.row - 1], column[c.row + 1]].filter((n) => n !== undefined);
+      return near.length === 0 || c.point[0]! >= near.reduce((s, n) => s + n.point[0]!, 0) / near.length;
+    }
+
+    /**
+     * The names on the figure: every point of the table so far, as the table and the text name them. The
+     * newest column's are placed first, where they like best; each earlier column's then keeps clear of them.
+     */
+    function labels(texts: Selection<SVGTextElement, DeBoorCell, SVGGElement, unknown>): void {
+      texts.text(nameOf);
+      const order: { text: SVGTextElement; c: DeBoorCell }[] = [];
+      texts.each(function (c) {
+        order.push({ text: this, c });
+      });
+      order.sort((a, b) => b.c.column - a.c.column);
+      const placed = new Set<SVGTextElement>();
+      keepPlaced(f.svg.node(), "de-boor-cells", () => {
+        placed.clear();
+        for (const { text, c } of order) {
+          placeLabel(text, [f.x(c.abscissa), f.y(c.point[0]!)], {
+            prefer: [0, above(c) ? -1 : 1],
+            // Clear of the dot (radius 7, the tip's 9) by a few units.
+            clear: 12,
+            // Names not placed yet are not in the way: where they were before does not matter.
+            skip: (t) => t.classList.contains("cell-label") && !placed.has(t),
+          });
+          placed.add(text);
+        }
+      });
     }
 
     /** The table, as Shene draws it: column r stands r half-rows lower, each cell between its two parents. */
@@ -253,16 +283,19 @@ export const deBoorTableSlide = defineSlide({
         cellKey,
       );
       f.svg.attr("role", "group");
-      points
-        .attr("class", (c) =>
-          ["cell-point", `column-${c.column}`, c.column === shown && shown > 0 ? "newest" : ""]
-            .concat(reading && c.column === needed ? ["value"] : [])
-            .join(" ")
-            .trim(),
-        )
-        .selectAll<SVGCircleElement, DeBoorCell>("circle")
-        .attr("cx", (c) => r2(f.x(c.abscissa)))
-        .attr("cy", (c) => r2(f.y(c.point[0]!)));
+      points.attr("class", (c) =>
+        ["cell-point", `column-${c.column}`, c.column === shown && shown > 0 ? "newest" : ""]
+          .concat(reading && c.column === needed ? ["value"] : [])
+          .join(" ")
+          .trim(),
+      );
+      // A group is kept by its place in the table ("column:row"), which another t fills with another cell:
+      // `select` hands each child the group's cell now (selectAll would leave it the one it was made with).
+      for (const circle of ["circle.cell-hit", "circle.cell-dot"])
+        points
+          .select<SVGCircleElement>(circle)
+          .attr("cx", (c) => r2(f.x(c.abscissa)))
+          .attr("cy", (c) => r2(f.y(c.point[0]!)));
       points
         .select("circle.cell-dot")
         .attr("r", (c) => (reading && c.column === needed ? 9 : 7))
@@ -294,6 +327,7 @@ export const deBoorTableSlide = defineSlide({
         `t = ${formatFraction(t)} occurs ${s === 0 ? "nowhere" : `${s} time${s === 1 ? "" : "s"}`} in ` +
         `B = [${B.knots.join(",")}]: ${needed} insertion${needed === 1 ? "" : "s"}, ` +
         `${needed + 1} column${needed === 0 ? "" : "s"}. Drag t.`;
+      labels(points.select<SVGTextElement>("text"));
       light(lit !== null && cells.has(lit) ? lit : null);
       f.describe(`The graph of f on B with the points of de Boor's table at t = ${formatFraction(t)}. ${says}`);
     };

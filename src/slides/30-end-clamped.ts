@@ -73,11 +73,17 @@ export const endClamped = defineSlide({
       },
     });
     const f = fig.frame;
-    const k = knotFrame(figure, { height: 80, layers: ["axis"] });
+    const k = knotFrame(figure, { height: 80, layers: ["axis", "ends"] });
     const domain = splineDomain(KNOTS, D);
     k.x.domain([domain.from, domain.to]);
     k.describe(`The clamped knot vector [${KNOTS.join(", ")}]: each end occurs ${D} times.`);
     const axis = knotAxis(k.layer("axis"), { x: k.x, baseline: 48 });
+    // Each end's name beside its stack of D dots, inwards, as the text writes it: b₁ = b₂ = b₃ (not colour alone).
+    const m = KNOTS.length;
+    const endNames = [
+      { at: domain.from, side: 1, text: Array.from({ length: D }, (_, i) => `b${sub(i + 1)}`).join(" = ") },
+      { at: domain.to, side: -1, text: Array.from({ length: D }, (_, i) => `b${sub(m - D + 1 + i)}`).join(" = ") },
+    ];
     const status = para(figure, "", { className: "caption" });
 
     return ({ p }, step) => {
@@ -93,7 +99,20 @@ export const endClamped = defineSlide({
             starts && i === 0 ? `p₁ = f(0)` : starts && i === n - 1 ? `p${sub(n)} = f(4)` : `p${sub(i + 1)}`,
         },
       });
-      axis.draw(KNOTS, D, { ends: step.from("Ends of multiplicity D") });
+      const marked = step.from("Ends of multiplicity D");
+      axis.draw(KNOTS, D, { ends: marked });
+      k.layer("ends")
+        .selectAll("text")
+        .data(marked ? endNames : [])
+        .join("text")
+        .attr("class", "knot-value end-name")
+        .attr("x", (e) => r2(k.x(e.at)))
+        .attr("dx", (e) => `${e.side * 0.8}em`)
+        // Level with the middle of the stack (dots 12 apart, the lowest 9 above the line).
+        .attr("y", 48 - 9 - ((D - 1) * 12) / 2)
+        .attr("dominant-baseline", "central")
+        .attr("text-anchor", (e) => (e.side > 0 ? "start" : "end"))
+        .text((e) => e.text);
       // The ends of the curve, from the kernel, where the text says they are.
       const ends = starts ? [xy(start), xy(end)] : [];
       groups(f.layer("ends"), "curve-end", ends, (g) => g.append("circle").attr("class", "value").attr("r", 6))

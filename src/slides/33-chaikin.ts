@@ -40,7 +40,7 @@ export const chaikin = defineSlide({
     lecture's ends, at their middle): 12 points. "Cut again: level 2" and "And again: level 3" give 22 and 42.
     Read the table: the number of spans doubles, and the distance from the polygon to the curve is divided
     by 4 each time. "The same as inserting every midpoint" inserts 1/2, 3/2, ..., 9/2 with the lecture's
-    knot insertion (slide 17): the same 12 points. Drag a control point: all levels follow.
+    knot insertion (the page "The Knot Insertion"): the same 12 points. Drag a control point: all levels follow.
 
     Ask the room: why does the distance shrink four times and not two? Answer: the polygon is within a
     constant times $h^2$ of the curve, $h$ the knot spacing; halving $h$ quarters $h^2$.
@@ -53,7 +53,7 @@ export const chaikin = defineSlide({
     p: planePoints(POINTS),
   },
   layout: { columns: "even", dense: true },
-  build({ text, figure, set, state }) {
+  build({ text, figure, set, state, linkTo }) {
     para(
       text,
       "Chaikin (1974): cut every corner of the polygon. On every leg keep the points at $\\tfrac14$ and " +
@@ -68,6 +68,10 @@ export const chaikin = defineSlide({
     );
     const same = para(text, "", { className: "caption", from: AS_INSERTION });
     same.classList.add("subdivision-same");
+    // The page by its title, as a link: a slide's number changes when slides come in before it.
+    const insertion = document.createElement("a");
+    insertion.href = linkTo("The Knot Insertion");
+    insertion.textContent = "The Knot Insertion";
 
     const message = block(figure, "p", { className: "state-message", role: "status" });
     const fig = planeFigure(figure, {
@@ -80,10 +84,11 @@ export const chaikin = defineSlide({
     });
     const f = fig.frame;
     const drawn = subdivisionLevels(f);
-    // The knots of the level shown, their values written while there is room for them.
+    // The knots of the level shown, every value written while there is room for them; then those of level 0.
     const k = knotFrame(figure, { height: 70, layers: ["named", "dots"] });
     const named = knotAxis(k.layer("named"), { x: k.x, baseline: 26 });
-    const dotsOnly = knotAxis(k.layer("dots"), { x: k.x, baseline: 26, values: false });
+    const sparse = knotAxis(k.layer("dots"), { x: k.x, baseline: 26 });
+    const original = new Set(KNOTS);
     const status = para(figure, "", { className: "caption" });
     status.classList.add("subdivision-status");
 
@@ -112,7 +117,7 @@ export const chaikin = defineSlide({
       k.show("dots", !roomy);
       // Both drawn, one shown: the same markup however the step was reached.
       named.draw(level.spline.knots, DEGREE);
-      dotsOnly.draw(level.spline.knots, DEGREE);
+      sparse.draw(level.spline.knots, DEGREE, { labelled: (v) => original.has(v) });
       k.describe(`The knots of level ${shown}: [${level.spline.knots.map(formatFraction).join(", ")}].`);
 
       // The table: one row per level reached, its points, its distance, and the ratio to the level before.
@@ -138,10 +143,13 @@ export const chaikin = defineSlide({
           Math.hypot(q[0]! - first.spline.points[i]![0]!, q[1]! - first.spline.points[i]![1]!),
         ),
       );
-      same.textContent =
-        `Insert the middle of every span, ${first.inserted.map(formatFraction).join(", ")}, one after the other ` +
-        `with the knot insertion of slide 17: the ${first.spline.points.length} new control points and the ` +
-        `${cornerCut(p).points.length} points of the corner cutting are ${agreement(cutGap)}.`;
+      same.replaceChildren(
+        `Insert the middle of every span, ${first.inserted.map(formatFraction).join(", ")}, one after the other, ` +
+          "as in ",
+        insertion,
+        `: the ${first.spline.points.length} new control points and the ` +
+          `${cornerCut(p).points.length} points of the corner cutting are ${agreement(cutGap)}.`,
+      );
       status.textContent =
         shown === 0
           ? `A quadratic with evenly spaced knots [${KNOTS.join(",")}] and ${p.length} control points. ` +

@@ -59,8 +59,8 @@ export const laneRiesenfeldSlide = defineSlide({
     $2(D - 1)$ points, where the lecture's end knots (multiplicity $D$) are not evenly spaced.
 
     Ask the room: why do the ends differ? Answer: the rule of averaging is knot insertion for evenly spaced
-    knots; at a knot of multiplicity $D$ the spacing is zero, and insertion (slide 17) takes its weights from
-    the knots.
+    knots; at a knot of multiplicity $D$ the spacing is zero, and insertion (the page "The Knot Insertion")
+    takes its weights from the knots.
 
     Misconception: "higher degree, faster convergence". Each level still only quarters the distance.
   `,
@@ -70,7 +70,7 @@ export const laneRiesenfeldSlide = defineSlide({
     p: planePoints(POINTS),
   },
   layout: { columns: "even", dense: true },
-  build({ text, figure, set, state }) {
+  build({ text, figure, set, state, linkTo }) {
     para(
       text,
       "For degree $D$: double every point, then $D$ times take the midpoints of the legs. That is one level: " +
@@ -100,6 +100,10 @@ export const laneRiesenfeldSlide = defineSlide({
     const table = block(text, "table", { className: "levels-table" });
     const against = para(text, "", { className: "caption", from: AGAINST });
     against.classList.add("subdivision-same");
+    // The page by its title, as a link: a slide's number changes when slides come in before it.
+    const insertion = document.createElement("a");
+    insertion.href = linkTo("The Knot Insertion");
+    insertion.textContent = "The Knot Insertion";
 
     const fig = planeFigure(figure, {
       height: 380,
@@ -157,13 +161,15 @@ export const laneRiesenfeldSlide = defineSlide({
           .join("") +
         "</tbody>";
       const ends = 2 * (d - 1);
-      against.textContent =
-        c === null
-          ? ""
-          : `The polygons are the insertions of every midpoint (slide 17). Away from the ends, Lane and ` +
-            `Riesenfeld's ${c.inner} points of level ${shown} and the inserted ones are ${agreement(c.gap)}; ` +
-            `the first and last ${ends} differ: there the end knots, of multiplicity ${d}, are not evenly ` +
-            "spaced, and the insertions take other weights from them.";
+      if (c === null) against.replaceChildren();
+      else
+        against.replaceChildren(
+          "The polygons are the insertions of every midpoint (as in ",
+          insertion,
+          `). Away from the ends, Lane and Riesenfeld's ${c.inner} points of level ${shown} and the inserted ` +
+            `ones are ${agreement(c.gap)}; the first and last ${ends} differ: there the end knots, of ` +
+            `multiplicity ${d}, are not evenly spaced, and the insertions take other weights from them.`,
+        );
       status.textContent =
         shown === 0
           ? `Degree ${d}, knots [${s.knots.join(",")}], ${p.length} control points. Drag a point.`

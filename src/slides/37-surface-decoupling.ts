@@ -21,7 +21,8 @@ export const surfaceDecoupling = defineSlide({
   title: "Surfaces: Decoupling and Dimension",
   pages: "",
   notes: `
-    Decoupling (slides 25 to 27) in two directions, and the dimension count. The same net over $O$.
+    Decoupling (the pages "Decoupling" to "Decoupling: the Bézier pieces") in two directions, and the
+    dimension count. The same net over $O$.
 
     Steps: "Insert in u": in every row, insert the interior knot 2 until its multiplicity is $D = 3$: each
     row gains 2 points, the net has 5 rows of 7; the surface does not move. "Insert in v": the same in every

@@ -33,6 +33,9 @@ describe("de Boor's Triangular Table", () => {
 
   it("fills one column per insertion of t = 3, the values of the insertions, and f(3) at the tip", async () => {
     const { page, errors } = await open(url("de Boor's Triangular Table", "/0"));
+    // The page it builds on, named by its title and linked (a slide's number drifts as slides come in).
+    expect(await on(page, "p a").allInnerTexts()).toEqual(["Evaluation"]);
+    expect(await on(page, "p a").getAttribute("href")).toBe(`#/${SLIDE.Evaluation}`);
     expect(await on(page, ".de-boor-table th").allTextContents()).toEqual([
       "points",
       "insertion 1",
@@ -186,11 +189,13 @@ describe("Subdivision: Corner Cutting", () => {
     const { page, errors } = await open(url("Subdivision: Corner Cutting", "/4"));
     expect(await on(page, ".subdivision-same").innerText()).toMatch(
       new RegExp(
-        "^Insert the middle of every span, 1/2, 3/2, 5/2, 7/2, 9/2, one after the other with the knot insertion " +
-          "of slide 17: the 12 new control points and the 12 points of the corner cutting are " +
+        "^Insert the middle of every span, 1/2, 3/2, 5/2, 7/2, 9/2, one after the other, as in The Knot " +
+          "Insertion: the 12 new control points and the 12 points of the corner cutting are " +
           "(exactly the same|the same to 1[4-6] digits)\\.$",
       ),
     );
+    // The page it names is a link to that page, by its title (a number would drift as slides come in).
+    expect(await on(page, ".subdivision-same a").getAttribute("href")).toBe(`#/${SLIDE["The Knot Insertion"]}`);
     // On the figure: a ring (an inserted point) round each cut point.
     const centres = (selector: string) =>
       on(page, selector).evaluateAll((els) =>
@@ -241,6 +246,9 @@ describe("Subdivision: Lane and Riesenfeld", () => {
       ),
     );
     expect(await on(page, "g.cut-point.inserted").count()).toBe(35);
+    expect(await on(page, ".subdivision-same a").innerText()).toBe("The Knot Insertion");
+    await on(page, ".subdivision-same a").click();
+    await expect.poll(() => on(page, "h2").innerText()).toBe("The Knot Insertion");
     expect(errors).toEqual([]);
   });
 
