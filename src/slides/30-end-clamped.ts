@@ -73,12 +73,14 @@ export const endClamped = defineSlide({
       },
     });
     const f = fig.frame;
-    const k = knotFrame(figure, { height: 80, layers: ["axis", "ends"] });
+    // Room under the axis's values for the ends' names, a line below them.
+    const k = knotFrame(figure, { height: 100, layers: ["axis", "ends"] });
     const domain = splineDomain(KNOTS, D);
     k.x.domain([domain.from, domain.to]);
     k.describe(`The clamped knot vector [${KNOTS.join(", ")}]: each end occurs ${D} times.`);
     const axis = knotAxis(k.layer("axis"), { x: k.x, baseline: 48 });
-    // Each end's name beside its stack of D dots, inwards, as the text writes it: b₁ = b₂ = b₃ (not colour alone).
+    // Each end's name under its stack of D dots and its value, inwards, as the text writes it: b₁ = b₂ = b₃ (not
+    // colour alone). A line below the values, so that it meets no dot of an inner knot, however short the axis.
     const m = KNOTS.length;
     const endNames = [
       { at: domain.from, side: 1, text: Array.from({ length: D }, (_, i) => `b${sub(i + 1)}`).join(" = ") },
@@ -107,10 +109,9 @@ export const endClamped = defineSlide({
         .join("text")
         .attr("class", "knot-value end-name")
         .attr("x", (e) => r2(k.x(e.at)))
-        .attr("dx", (e) => `${e.side * 0.8}em`)
-        // Level with the middle of the stack (dots 12 apart, the lowest 9 above the line).
-        .attr("y", 48 - 9 - ((D - 1) * 12) / 2)
-        .attr("dominant-baseline", "central")
+        // One line under the values (knotAxis writes them 20 under the line at 48), as the defects are.
+        .attr("y", 48 + 20)
+        .attr("dy", "1.2em")
         .attr("text-anchor", (e) => (e.side > 0 ? "start" : "end"))
         .text((e) => e.text);
       // The ends of the curve, from the kernel, where the text says they are.

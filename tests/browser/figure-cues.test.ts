@@ -171,28 +171,40 @@ describe("de Boor's Triangular Table: every point the table names is named on th
 });
 
 describe("End Conditions: Clamped: the ends marked by more than colour", () => {
-  it("names each end's stack of knots on the axis from the step that marks them", async () => {
-    const { page, errors } = await open(url("End Conditions: Clamped"));
-    expect(await shownTexts(page, "text.end-name")).toEqual([]);
-    await page.keyboard.press("ArrowRight");
-    await expect
-      .poll(async () => (await shownTexts(page, "text.end-name")).map((n) => n.text))
-      .toEqual(["b₁ = b₂ = b₃", "b₇ = b₈ = b₉"]);
-    // Beside the stacks at 0 and 4, clear of the dots and the values of the axis.
-    const names = await shownTexts(page, "text.end-name");
-    const dots = await on(page, ".knot-dot").evaluateAll((els) =>
-      els.map((e) => {
-        const r = e.getBoundingClientRect();
-        return { text: "dot", box: { x: r.x, y: r.y, width: r.width, height: r.height } };
-      }),
-    );
-    const values = await shownTexts(page, ".knot-stacks text.knot-value");
-    expect(overlaps([...names, ...dots, ...values]).filter((p) => p.includes("="))).toEqual([]);
-    const stacks = await on(page, ".end-knot").evaluateAll((els) => els.map((e) => e.getBoundingClientRect().x));
-    expect(names[0]!.box.x).toBeGreaterThan(stacks[0]!);
-    expect(names[1]!.box.x + names[1]!.box.width).toBeLessThan(stacks[1]!);
-    expect(errors).toEqual([]);
-  });
+  for (const [where, viewport] of [
+    ["on the stage", { width: 1280, height: 764 }],
+    ["on a phone", { width: 390, height: 844 }],
+  ] as const)
+    it(`names each end's stack of knots on the axis from the step that marks them, ${where}`, async () => {
+      const { page, errors } = await open(url("End Conditions: Clamped"), { viewport });
+      expect(await shownTexts(page, "text.end-name")).toEqual([]);
+      await page.keyboard.press("ArrowRight");
+      await expect
+        .poll(async () => (await shownTexts(page, "text.end-name")).map((n) => n.text))
+        .toEqual(["b₁ = b₂ = b₃", "b₇ = b₈ = b₉"]);
+      // Under the stacks at 0 and 4, inwards, clear of the dots and the values of the axis.
+      const names = await shownTexts(page, "text.end-name");
+      const dots = await on(page, ".knot-dot").evaluateAll((els) =>
+        els.map((e) => {
+          const r = e.getBoundingClientRect();
+          return { text: "dot", box: { x: r.x, y: r.y, width: r.width, height: r.height } };
+        }),
+      );
+      const values = await shownTexts(page, ".knot-stacks text.knot-value");
+      expect(overlaps([...names, ...dots, ...values]).filter((p) => p.includes("="))).toEqual([]);
+      // Each starts under its stack and runs inwards: from the middle of the first, up to the middle of the last.
+      const stacks = await on(page, ".end-knot").evaluateAll((els) =>
+        els.map((e) => e.getBoundingClientRect()).map((r) => r.x + r.width / 2),
+      );
+      expect(names[0]!.box.x).toBeGreaterThan(stacks[0]! - 1);
+      expect(names[0]!.box.x).toBeLessThan(stacks[0]! + 4);
+      expect(names[1]!.box.x + names[1]!.box.width).toBeLessThan(stacks[1]! + 1);
+      expect(names[1]!.box.x + names[1]!.box.width).toBeGreaterThan(stacks[1]! - 4);
+      // Inside the figure's box: nothing drawn past its lower edge.
+      const figure = await on(page, "svg.figure").nth(1).boundingBox();
+      for (const n of names) expect(n.box.y + n.box.height).toBeLessThanOrEqual(figure!.y + figure!.height + 1);
+      expect(errors).toEqual([]);
+    });
 });
 
 describe("End Conditions: Closed: the repeats' names off the new leg", () => {
