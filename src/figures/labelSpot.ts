@@ -301,6 +301,16 @@ export interface LabelSpotOptions {
   points?: readonly [XY, number][];
   /** Circles not in the way (moving ones, given in `points` where they end). */
   skipCircle?: (c: SVGCircleElement) => boolean;
+  /**
+   * Among points close together (a table's columns round a curve): a spot nearer another point than the
+   * label's own is nearly as bad as one on the curve, since the name would seem to be that point's.
+   */
+  ownNearest?: boolean;
+}
+
+/** How far the point p is from the box (0 inside it). */
+function distanceTo(b: Box, p: XY): number {
+  return Math.hypot(Math.max(b.x0 - p[0], 0, p[0] - b.x1), Math.max(b.y0 - p[1], 0, p[1] - b.y1));
 }
 
 /**
@@ -369,12 +379,18 @@ export function placeLabel(label: SVGTextElement, at: XY, o: LabelSpotOptions): 
     const nearText = ob.texts.some((b) => meets(box, b.near));
     const onPoint = ob.points.some(([p, r]) => meets(box, { x0: p[0] - r, y0: p[1] - r, x1: p[0] + r, y1: p[1] + r }));
     const onLines = ob.lines.filter(([p, q]) => crosses(box, p, q)).length;
-    // Hitting text or a point is worst, then the curve, then coming close to text, then each line;
+    const own = distanceTo(box, at);
+    const another =
+      o.ownNearest === true &&
+      ob.points.some(([p]) => Math.hypot(p[0] - at[0], p[1] - at[1]) > 1 && distanceTo(box, p) < own);
+    // Hitting text or a point is worst, then the curve, then (if asked) nearer another point, then coming close
+    // to text, then each line;
     // then turning from the preferred side, and the distance (in em).
     const far = Math.hypot(c[0] - at[0], c[1] - at[1]) / em;
     const score =
       (onText || onPoint ? 1000 : 0) +
       (onCurve ? 500 : 0) +
+      (another ? 400 : 0) +
       (nearText ? 60 : 0) +
       onLines * 6 +
       angle(c) * 2 +

@@ -173,6 +173,8 @@ export const deBoorTableSlide = defineSlide({
             clear: 12,
             // Names not placed yet are not in the way: where they were before does not matter.
             skip: (t) => t.classList.contains("cell-label") && !placed.has(t),
+            // The points lie close together: each name nearer its own dot than any other.
+            ownNearest: true,
           });
           placed.add(text);
         }

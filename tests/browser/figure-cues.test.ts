@@ -131,10 +131,15 @@ describe("de Boor's Triangular Table: every point the table names is named on th
       }),
     );
 
-  for (const t of [3, 1.3]) {
-    it(`at t = ${t}, at every step: every filled cell's name by its dot, off the other names and dots`, async () => {
+  for (const [t, where, viewport] of [
+    [3, "on the stage", { width: 1280, height: 764 }],
+    [1.3, "on the stage", { width: 1280, height: 764 }],
+    [0.5, "on the stage", { width: 1280, height: 764 }],
+    [3, "on a phone", { width: 390, height: 844 }],
+  ] as const)
+    it(`at t = ${t} ${where}, at every step: each name by its own dot, nearer it than any other`, async () => {
       const table = deBoorTable(spline, t);
-      const { page, errors } = await open(url("de Boor's Triangular Table", `/0?t=${t}`));
+      const { page, errors } = await open(url("de Boor's Triangular Table", `/0?t=${t}`), { viewport });
       for (let step = 0; step <= 4; step++) {
         if (step > 0) await page.keyboard.press("ArrowRight");
         const shown = Math.min(step, table.columns.length - 1);
@@ -159,15 +164,26 @@ describe("de Boor's Triangular Table: every point the table names is named on th
           return Math.hypot(dx, dy) > 20;
         });
         expect(far.map((l) => l.text)).toEqual([]);
-        // The names are figure labels: at least 16 px.
+        // And nearer its own dot than any other point's (a point at the same spot aside): whose name it is is clear.
+        const centre = (b: Box): [number, number] => [b.x + b.width / 2, b.y + b.height / 2];
+        const away = (b: Box, [x, y]: [number, number]) =>
+          Math.hypot(Math.max(b.x - x, 0, x - b.x - b.width), Math.max(b.y - y, 0, y - b.y - b.height));
+        const misleading = labels.flatMap((l) => {
+          const own = centre(l.dot);
+          return labels
+            .filter((o) => o !== l && Math.hypot(centre(o.dot)[0] - own[0], centre(o.dot)[1] - own[1]) > 2)
+            .filter((o) => away(l.box, centre(o.dot)) < away(l.box, own))
+            .map((o) => `${l.text} nearer ${o.text}'s dot`);
+        });
+        expect(misleading).toEqual([]);
+        // The names are figure labels: at least 16 px on the stage, 12 on a phone.
         const sizes = await on(page, "g.cell-point text").evaluateAll((els) =>
           els.map((e) => parseFloat(getComputedStyle(e).fontSize) * (e as SVGGraphicsElement).getScreenCTM()!.a),
         );
-        expect(Math.min(...sizes)).toBeGreaterThanOrEqual(16);
+        expect(Math.min(...sizes)).toBeGreaterThanOrEqual(viewport.width < 500 ? 12 : 16);
       }
       expect(errors).toEqual([]);
     });
-  }
 });
 
 describe("End Conditions: Clamped: the ends marked by more than colour", () => {
