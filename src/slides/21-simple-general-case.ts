@@ -196,7 +196,8 @@ export const simpleGeneralCase = defineSlide({
       .attr("text-anchor", "middle")
       .attr("x", (i) => r2(f.x(at[i - 1]!)))
       .attr("y", (i) => r2(f.y(basis(UNIT.knots, UNIT.degree, at[i - 1]!)[i]!)))
-      .attr("dy", "-0.6em");
+      // f₁'s under its line: above it, the printed coefficient runs close by.
+      .attr("dy", (i) => (i === 1 ? "1.3em" : "-0.6em"));
     const dots = roles.flatMap((i) => ts.flatMap((t, k) => (k % 2 === 0 ? [{ i, t, v: fromInsertion[k]![i]! }] : [])));
     f.layer("coef")
       .selectAll("circle")
@@ -226,7 +227,8 @@ export const simpleGeneralCase = defineSlide({
     fromInsertion.forEach((v, k) => v.forEach((x, i) => (gap = Math.max(gap, Math.abs(x - fromBasis[k]![i]!)))));
     const sumPrinted = (t: number) => (2 - t) ** 2 / 2 + printedP2(t) + (t - 1) ** 2;
     check.textContent =
-      `At ${ts.length} values of t the insertions and the basis functions are ${agreement(gap)}; ` +
+      `At ${ts.length} values of t (the dots are every second one) the insertions and the basis functions are ` +
+      `${agreement(gap)}; ` +
       `the printed coefficients sum to ${fixed(sumPrinted(1.5))} at t = 3/2.`;
 
     return (_state, step) => {
@@ -248,7 +250,7 @@ export const simpleGeneralCase = defineSlide({
           (dotted ? ", from the insertions (dots)" : "") +
           (lined
             ? ", the basis functions (lines), which coincide with them, and the printed coefficient of p2 " +
-              "(dashed), which does not"
+              "(dash-dotted), which does not"
             : "") +
           ".",
       );

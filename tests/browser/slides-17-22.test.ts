@@ -437,7 +437,8 @@ describe("A Simple general Case", () => {
       evaluateByInsertion(unit, t).value.forEach((v, j) => (gap = Math.max(gap, Math.abs(v - b[j]!))));
     }
     expect(await on(page, ".column-text .caption").last().innerText()).toBe(
-      `At 41 values of t the insertions and the basis functions are ${agreement(gap)}; ` +
+      "At 41 values of t (the dots are every second one) the insertions and the basis functions are " +
+        `${agreement(gap)}; ` +
         "the printed coefficients sum to 0.875 at t = 3/2.",
     );
     expect(await on(page, ".printed-coefficient").isVisible()).toBe(true);
