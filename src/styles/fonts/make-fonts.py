@@ -142,6 +142,8 @@ def make(face, source, prime_source, slant, room):
         sxHeight=x_height,
         sCapHeight=os2.sCapHeight,
         usWeightClass=700 if bold else 400,
+        # Installable, as KaTeX_Main is (fontTools' default, 4, would say preview and print only).
+        fsType=os2.fsType,
         fsSelection=(0x20 if bold else 0) | (0x01 if italic else 0) | (0x40 if not (bold or italic) else 0),
     )
     fb.setupPost(italicAngle=-14.04 if italic else 0)
