@@ -376,6 +376,31 @@ describe("Defect", () => {
   });
 });
 
+describe("Defect on a phone", () => {
+  it("writes each defect's number beside its button, the buttons a finger's size", async () => {
+    const { page, errors } = await open(url("Defect", "/3"), { viewport: { width: 390, height: 844 } });
+    const choices = await on(page, ".defect-controls label").evaluateAll((labels) =>
+      labels.map((l) => {
+        const input = l.querySelector("input")!.getBoundingClientRect();
+        const range = document.createRange();
+        range.selectNodeContents(l);
+        range.setStartAfter(l.querySelector("input")!);
+        const digit = range.getBoundingClientRect();
+        return { text: range.toString().trim(), input, digit };
+      }),
+    );
+    expect(choices.map((c) => c.text)).toEqual(["0", "1", "2", "3"]);
+    for (const { input, digit } of choices) {
+      expect(input.height).toBeGreaterThanOrEqual(44);
+      // On the button's row, right of it.
+      expect(digit.left).toBeGreaterThanOrEqual(input.right - 1);
+      expect(digit.top + digit.height / 2).toBeGreaterThan(input.top);
+      expect(digit.top + digit.height / 2).toBeLessThan(input.bottom);
+    }
+    expect(errors).toEqual([]);
+  });
+});
+
 describe("Free Dimensions", () => {
   const title = "Free Dimensions";
   const totals = (page: Page) => on(page, "g.piece-box text.total").allTextContents();
