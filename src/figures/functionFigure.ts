@@ -88,7 +88,8 @@ export function functionFigure(parent: HTMLElement, o: FunctionFigureOptions): F
     x: [0, 1],
     y: o.yDomain,
     label: "",
-    layers: ["axes", "breaks", ...(o.under ?? []), "graph", "polygon", ...(o.layers ?? [])],
+    // The breakpoints' lines under the axes: their values and names are read over them.
+    layers: ["breaks", "axes", ...(o.under ?? []), "graph", "polygon", ...(o.layers ?? [])],
     margin: o.margin ?? { top: 14, right: 16, bottom: 26, left: 40 },
   });
   const ax = axes(f.layer("axes"), {

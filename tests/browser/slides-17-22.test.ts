@@ -44,6 +44,30 @@ describe("Knot insertion", () => {
   /** The labels of the abscissae under the knot axis: "ξ₂=2/3", "η₃=4/3", as the kernel computes them. */
   const rows = (gr: readonly number[], name: string) => gr.map((x, i) => `${name}${sub(i + 1)}=${formatFraction(x)}`);
 
+  it("shows the axis's values over the breakpoints' lines, each in a halo of the background", async () => {
+    const { page, errors } = await open(url("The Knot Insertion"));
+    const seen = await on(page, ".axes text.tick-x").evaluateAll((ticks) =>
+      ticks.map((t) => {
+        const r = t.getBoundingClientRect();
+        const top = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
+        const style = getComputedStyle(t);
+        // The colour behind the figure: that of the nearest box with a background of its own.
+        let box: Element | null = t.closest("svg")!.parentElement;
+        while (box !== null && getComputedStyle(box).backgroundColor === "rgba(0, 0, 0, 0)") box = box.parentElement;
+        const background = getComputedStyle(box ?? document.documentElement).backgroundColor;
+        return {
+          text: t.textContent,
+          onTop: top === t,
+          halo: style.paintOrder.startsWith("stroke") && style.stroke === background,
+        };
+      }),
+    );
+    // The breakpoints 0, 2 and 4 draw dotted lines through their values: the values are on top, and read.
+    expect(seen.filter((s) => !s.onTop || !s.halo)).toEqual([]);
+    expect(seen.map((s) => s.text)).toEqual(expect.arrayContaining(["0", "2", "4"]));
+    expect(errors).toEqual([]);
+  });
+
   it("writes each η of Gr(A) as a convex combination of two ξ, as the lecture does for 2 into O", async () => {
     const { page, errors } = await open(url("The Knot Insertion", "/3"));
     const formulas = await on(page, ".formulas annotation").allTextContents();
