@@ -14,9 +14,10 @@ deck.css uses the faces before KaTeX_Main for the body text (the accents and the
 labels' sans-serif (the primes only).
 
 KaTeX's fonts are under the SIL Open Font License 1.1 with the Reserved Font Name KaTeX_Main; these faces
-are a modified version, under the same licence, named "Deck Text". Run after a KaTeX update:
-  python3 -m venv /tmp/fonts && /tmp/fonts/bin/pip install fonttools brotli
-  /tmp/fonts/bin/python src/styles/fonts/make-fonts.py
+are a modified version, under the same licence, named "Deck Text". Run after a KaTeX update, from the
+project's folder, with fonttools and brotli installed (pip install fonttools brotli, in a virtual environment
+outside the project):
+  python src/styles/fonts/make-fonts.py
 """
 
 import os
