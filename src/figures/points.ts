@@ -18,6 +18,8 @@ export interface PointStyle {
   labelOf?: (index: number, p: XY) => string;
   /** A text drawn next to point i ("p₁", "q₃"), off the polygon; none when null or "". */
   textOf?: (index: number, p: XY) => string | null | undefined;
+  /** The polygon is closed (a leg from the last point back to the first): the ends' texts go off both legs. */
+  closed?: boolean;
 }
 
 export interface PointLayerOptions extends PointStyle {
@@ -59,9 +61,10 @@ export interface LabelPlace {
 /**
  * The place for point i's label, `distance` pixels off the point, away from its neighbours in the
  * polygon (along the outer bisector of its two edges; at an end, straight away from the one
- * neighbour), so that it sits outside the corner the curve cuts. Pixel coordinates (y down). Pure.
+ * neighbour, or, when the polygon is closed, off its two legs as anywhere else), so that it sits
+ * outside the corner the curve cuts. Pixel coordinates (y down). Pure.
  */
-export function labelPlace(pixels: readonly XY[], i: number, distance: number): LabelPlace {
+export function labelPlace(pixels: readonly XY[], i: number, distance: number, closed = false): LabelPlace {
   const p = pixels[i]!;
   const unit = (q: XY | undefined): XY | null => {
     if (q === undefined) return null;
@@ -70,8 +73,9 @@ export function labelPlace(pixels: readonly XY[], i: number, distance: number): 
     const l = Math.hypot(dx, dy);
     return l < 1e-9 ? null : [dx / l, dy / l];
   };
-  const a = unit(pixels[i - 1]);
-  const b = unit(pixels[i + 1]);
+  const n = pixels.length;
+  const a = unit(pixels[closed && n > 2 ? (i - 1 + n) % n : i - 1]);
+  const b = unit(pixels[closed && n > 2 ? (i + 1) % n : i + 1]);
   let d: XY;
   if (a === null && b === null) d = [0, -1];
   else if (a === null || b === null) {
@@ -165,7 +169,7 @@ function pointLayerCore(g: G, o: PointLayerOptions, interactive: DraggablePoints
       .attr("dominant-baseline", "central");
     (only === undefined ? sel : sel.filter((d) => only.includes(d.i)))
       .each(function (d) {
-        const at = labelPlace(pixels, d.i, radius + 9);
+        const at = labelPlace(pixels, d.i, radius + 9, style.closed === true);
         this.setAttribute("x", String(at.x));
         this.setAttribute("y", String(at.y));
         this.setAttribute("text-anchor", at.anchor);

@@ -87,53 +87,18 @@ export const endClosed = defineSlide({
       // The repeats named while the polygon is wrapped ("p₁ = p₈"); once the curve closes, the caption names them.
       const repeats = wrapping && !closing;
       const nameOf = (i: number) => `p${sub(i + 1)}${repeats && i < D ? ` = p${sub(i + n + 1)}` : ""}`;
-      // While the new leg is drawn, the slide names the points itself, off that leg too (below).
-      fig.polygon.draw(p, { textOf: (i) => (wrapping ? null : nameOf(i)) });
+      // While the new leg p_n p_1 is drawn the polygon is closed: the names of p₁ and p_n go off that leg too.
+      fig.polygon.draw(p, { textOf: nameOf, closed: wrapping });
       // The leg the repeats add: from p_n back to p_1 (the legs p₁p₂ ... are the polygon's own).
-      const leg = wrapping ? [[p[n - 1]!, p[0]!] as const] : [];
       f.layer("wrap")
         .selectAll("line")
-        .data(leg)
+        .data(wrapping ? [[p[n - 1]!, p[0]!] as const] : [])
         .join("line")
         .attr("class", "wrap-edge")
         .attr("x1", ([a]) => r2(f.x(a[0])))
         .attr("y1", ([a]) => r2(f.y(a[1])))
         .attr("x2", ([, b]) => r2(f.x(b[0])))
         .attr("y2", ([, b]) => r2(f.y(b[1])));
-      // The points' names ("p₁ = p₈" for a repeat), off the polygon, the curve and the new leg: beside p₁ and
-      // p₇ the polygon's own place for a name is where the new leg runs.
-      const along: [XY, number][] = leg.flatMap(([a, b]) =>
-        Array.from({ length: 41 }, (_, j): [XY, number] => [
-          [f.x(a[0] + ((b[0] - a[0]) * j) / 40), f.y(a[1] + ((b[1] - a[1]) * j) / 40)],
-          2,
-        ]),
-      );
-      const named = wrapping ? p.map((q, i) => ({ q, text: nameOf(i) })) : [];
-      const pointNames = f
-        .layer("wrap")
-        .selectAll<SVGTextElement, (typeof named)[number]>("text")
-        .data(named)
-        .join("text")
-        .attr("class", "point-label wrap-name")
-        .text((d) => d.text);
-      // Each preferably outwards, away from the middle of the polygon, where the curve is not.
-      const middle = [0, 1].map((c) => p.reduce((s, q) => s + q[c]!, 0) / n);
-      const placed = new Set<SVGTextElement>();
-      keepPlaced(f.svg.node(), "wrap-names", () => {
-        placed.clear();
-        pointNames.each(function (d) {
-          const out: XY = [d.q[0] - middle[0]!, -(d.q[1] - middle[1]!)];
-          const l = Math.hypot(out[0], out[1]) || 1;
-          placeLabel(this, [f.x(d.q[0]), f.y(d.q[1])], {
-            prefer: [out[0] / l, out[1] / l],
-            clear: 10,
-            points: along,
-            // Names not placed yet are not in the way: where they were before does not matter.
-            skip: (t) => t.classList.contains("wrap-name") && !placed.has(t),
-          });
-          placed.add(this);
-        });
-      });
       const knots = shown.knots;
       k.x.domain([knots[0]!, knots[knots.length - 1]!]);
       axis.draw(knots, D);

@@ -185,6 +185,26 @@ describe("labelPlace puts a point's label off the polygon", () => {
     expect(other).toEqual({ x: 22, y: 0, anchor: "start" });
   });
 
+  it("treats the ends of a closed polygon as corners: the first point's label goes off both of its legs", () => {
+    // A square, screen y down: p₁ at the top left; closed, its legs go right and down, so its label goes up-left.
+    const square: [number, number][] = [
+      [0, 0],
+      [10, 0],
+      [10, 10],
+      [0, 10],
+    ];
+    const open = labelPlace(square, 0, 10);
+    const closed = labelPlace(square, 0, 10, true);
+    expect(open).toEqual({ x: -10, y: 0, anchor: "end" });
+    expect(closed.x).toBeCloseTo(-7.07, 1);
+    expect(closed.y).toBeCloseTo(-7.07, 1);
+    expect(closed.anchor).toBe("end");
+    // The last point likewise, off the leg back to the first.
+    const last = labelPlace(square, 3, 10, true);
+    expect(last.x).toBeLessThan(0);
+    expect(last.y).toBeGreaterThan(10);
+  });
+
   it("goes to the side, upwards, on a straight run, and above a lone point", () => {
     expect(
       labelPlace(
