@@ -63,7 +63,8 @@ export const title = defineSlide({
       height: 330,
       margin: { top: 10, right: 10, bottom: 50, left: 10 },
       over: ["knots"],
-      points: { labelOf: (i, p) => `control point ${i + 1} at (${p[0].toFixed(1)}, ${p[1].toFixed(1)})` },
+      // Named as every plane figure names its points, to 0.01: an arrow key moves 1% of the box.
+      name: (i) => `control point ${i + 1}`,
       onMove: (i, to) => set({ p: state().p.map((q, j) => (j === i ? to : q)) }),
     });
     const f = fig.frame;

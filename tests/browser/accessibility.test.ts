@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { describe, expect, it } from "vitest";
-import { deckShape, deckUrl, useBrowser } from "./harness.js";
+import { deckShape, deckUrl, showStep, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 const axeSource = readFileSync(createRequire(import.meta.url).resolve("axe-core/axe.min.js"), "utf8");
@@ -116,4 +116,54 @@ describe("accessibility", () => {
     expect(await page.locator(".announcer").innerText()).toMatch(/^Slide 2 of \d+: An Issue$/);
     await page.context().close();
   });
+
+  it("says where a point went after every arrow key that moves it, on every slide", async () => {
+    const { page, errors } = await open(deckUrl("index.html#/1"));
+    const shape = await deckShape(page);
+    const silent: string[] = [];
+    let tried = 0;
+    const controls = "section.slide:not([hidden]) :is(circle[data-drag][aria-label], [role=slider])";
+    const painted = () =>
+      page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    for (const [i, slide] of shape.entries()) {
+      await showStep(page, i + 1, slide.steps);
+      const count = await page.locator(controls).count();
+      // The first three points of each figure-bearing slide (a surface has 25: three say enough).
+      for (let c = 0; c < Math.min(count, 3); c++) {
+        for (const [key, back] of [
+          ["ArrowUp", "ArrowDown"],
+          ["ArrowRight", "ArrowLeft"],
+        ] as const) {
+          const control = (await page.locator(controls).nth(c).elementHandle())!;
+          await control.focus();
+          // Read by the element itself: a key that turns the page leaves it hidden, not gone.
+          const read = () =>
+            control.evaluate((e) => ({
+              name: `${e.getAttribute("aria-label")} ${e.getAttribute("aria-valuetext") ?? ""}`,
+              box: JSON.stringify(e.getBoundingClientRect()),
+              at: location.hash.replace(/\?.*/, ""),
+            }));
+          const before = await read();
+          await page.keyboard.press(key);
+          await painted();
+          const after = await read();
+          // A key a point cannot use turns the page: that is not a move.
+          if (after.at !== before.at) {
+            await showStep(page, i + 1, slide.steps);
+            continue;
+          }
+          if (after.box === before.box) continue;
+          tried++;
+          if (after.name === before.name) silent.push(`slide ${i + 1}, ${key}: "${before.name.trim()}"`);
+          await control.focus();
+          await page.keyboard.press(back);
+          await painted();
+        }
+      }
+    }
+    expect(tried).toBeGreaterThan(100);
+    expect(silent).toEqual([]);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  }, 120_000);
 });

@@ -85,7 +85,7 @@ describe("B-Splines (the title)", () => {
     expect(moved[3]![0]).toBeCloseTo(expected[0], 2);
     expect(moved[3]![1]).toBeCloseTo(expected[1], 2);
     expect(moved.filter((_, i) => i !== 3)).toEqual(before.filter((_, i) => i !== 3));
-    expect((await labels(page))[3]).toBe(`control point 4 at (${moved[3]![0].toFixed(1)}, ${moved[3]![1].toFixed(1)})`);
+    expect((await labels(page))[3]).toBe(`control point 4 at (${moved[3]![0].toFixed(2)}, ${moved[3]![1].toFixed(2)})`);
     expect(await curve.getAttribute("d")).not.toBe(d);
     await expect.poll(() => reset(page).isEnabled()).toBe(true);
     // The link opens the same curve in a fresh page.
@@ -99,13 +99,17 @@ describe("B-Splines (the title)", () => {
     const { page } = await open(url("B-Splines"));
     const handle = points(page).nth(0);
     await handle.focus();
-    expect(await handle.getAttribute("aria-label")).toBe("control point 1 at (0.4, 1.2)");
+    expect(await handle.getAttribute("aria-label")).toBe("control point 1 at (0.40, 1.20)");
     await page.keyboard.press("ArrowRight");
     // 1% of the 8 units of x: 0.4 + 0.08.
-    await expect.poll(() => handle.getAttribute("aria-label")).toBe("control point 1 at (0.5, 1.2)");
+    await expect.poll(() => handle.getAttribute("aria-label")).toBe("control point 1 at (0.48, 1.20)");
+    await page.keyboard.press("ArrowUp");
+    // 1% of the 4 units of y: 1.2 + 0.04, which the name says too.
+    await expect.poll(() => handle.getAttribute("aria-label")).toBe("control point 1 at (0.48, 1.24)");
+    await page.keyboard.press("ArrowDown");
     await page.keyboard.press("Shift+ArrowUp");
     // 10% of the 4 units of y: 1.2 + 0.4.
-    await expect.poll(() => handle.getAttribute("aria-label")).toBe("control point 1 at (0.5, 1.6)");
+    await expect.poll(() => handle.getAttribute("aria-label")).toBe("control point 1 at (0.48, 1.60)");
     await expect.poll(() => linkParams(page).get("p")).toBe("0.48,1.6;1.2,3.6;2.6,0.6;4,3.3;5.4,0.9;6.8,3.4;7.6,1.6");
     await expect.poll(() => page.locator(".deck").getAttribute("data-slide")).toBe("1");
     await page.context().close();
@@ -115,9 +119,9 @@ describe("B-Splines (the title)", () => {
     const good = "0.4,1.2;1.2,3.6;2.6,0.6;4,1;5.4,0.9;6.8,3.4;9,5";
     const { page } = await open(url("B-Splines", `?p=${good}`));
     const all = await labels(page);
-    expect(all[3]).toBe("control point 4 at (4.0, 1.0)");
+    expect(all[3]).toBe("control point 4 at (4.00, 1.00)");
     // A point outside the figure is put on its edge, as a drag would.
-    expect(all[6]).toBe("control point 7 at (8.0, 4.0)");
+    expect(all[6]).toBe("control point 7 at (8.00, 4.00)");
     await expect.poll(() => linkParams(page).get("p")).toBe(good.replace("9,5", "8,4"));
     await page.evaluate(() => (location.hash = "#/1?p=0,0;1,1"));
     await expect
@@ -128,7 +132,7 @@ describe("B-Splines (the title)", () => {
     expect(await labels(page)).toEqual(all);
     await expect.poll(() => linkParams(page).get("p")).toBe(good.replace("9,5", "8,4"));
     await reset(page).click();
-    expect((await labels(page))[3]).toBe("control point 4 at (4.0, 3.3)");
+    expect((await labels(page))[3]).toBe("control point 4 at (4.00, 3.30)");
     await expect.poll(() => page.url()).toMatch(/#\/1$/);
     await expect.poll(() => reset(page).isDisabled()).toBe(true);
     await page.context().close();
