@@ -282,6 +282,20 @@ describe("printing", () => {
     expect(await page.locator("#app").isVisible()).toBe(false);
     await page.context().close();
   });
+
+  it("prints each step arrived, not fading in, for a reader who lets the slides move", async () => {
+    const { page } = await open(deckUrl("index.html#/2/1"), { motion: true });
+    await page.emulateMedia({ media: "print" });
+    await page.pdf({ width: "1280px", height: "720px" });
+    // What a step shows first (.current) is as solid on paper as all before it: Chrome prints an
+    // animation as it begins, and the arrival starts faded.
+    const newest = await page
+      .locator("#print .current")
+      .evaluateAll((els) => els.map((e) => `${getComputedStyle(e).animationName} ${getComputedStyle(e).opacity}`));
+    expect(newest.length).toBeGreaterThan(50);
+    expect(new Set(newest)).toEqual(new Set(["none 1"]));
+    await page.context().close();
+  });
 });
 
 describe("the single HTML file", () => {
