@@ -283,6 +283,20 @@ describe("printing", () => {
     await page.context().close();
   });
 
+  it("prints the slide on screen, not a blank page, when the printed deck's code has not arrived yet", async () => {
+    const { page } = await open(deckUrl("index.html#/2/1"), { ready: "[data-ready=true]" });
+    // Opened, and printed at once on a slow network: the printed deck's own code never comes.
+    await page.route(/\/print-[^/]*\.js$/, (route) => route.abort());
+    await page.reload();
+    await page.waitForSelector("[data-ready=true]", { state: "attached" });
+    await page.emulateMedia({ media: "print" });
+    await page.pdf({ width: "1280px", height: "720px" });
+    expect(await page.locator("#print").getAttribute("data-ready")).toBeNull();
+    expect(await page.locator("section.slide:not([hidden]) h2").isVisible()).toBe(true);
+    expect(await page.locator("section.slide:not([hidden]) h2").innerText()).toBe("An Issue");
+    await page.context().close();
+  });
+
   it("prints each step arrived, not fading in, for a reader who lets the slides move", async () => {
     const { page } = await open(deckUrl("index.html#/2/1"), { motion: true });
     await page.emulateMedia({ media: "print" });
@@ -294,6 +308,12 @@ describe("printing", () => {
       .evaluateAll((els) => els.map((e) => `${getComputedStyle(e).animationName} ${getComputedStyle(e).opacity}`));
     expect(newest.length).toBeGreaterThan(50);
     expect(new Set(newest)).toEqual(new Set(["none 1"]));
+    // So is the slide on screen, which prints where the printed deck is not there yet.
+    const onScreen = page.locator("#app section.slide:not([hidden]) .current");
+    expect(await onScreen.count()).toBeGreaterThan(0);
+    expect(new Set(await onScreen.evaluateAll((els) => els.map((e) => getComputedStyle(e).animationName)))).toEqual(
+      new Set(["none"]),
+    );
     await page.context().close();
   });
 });
