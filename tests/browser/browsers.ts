@@ -64,3 +64,13 @@ export function noBrowserMessage(tried: readonly { candidate: Candidate; error: 
     "  Linux:    CHROMIUM_PATH=/usr/bin/chromium npm test",
   ].join("\n");
 }
+
+/**
+ * The Firefox to run the browser tests in instead of Chromium, or null: FIREFOX_PATH=/usr/bin/firefox
+ * npm test. Playwright drives an installed Firefox through WebDriver BiDi, a web standard, so no
+ * browser of its own is downloaded. A test that asks Chromium itself (its DevTools protocol) skips.
+ */
+export function firefoxPath(env: Readonly<Record<string, string | undefined>>): string | null {
+  const path = env.FIREFOX_PATH?.trim();
+  return path ? path : null;
+}

@@ -10,7 +10,7 @@ import { formatFraction } from "../../src/figures/fraction.js";
 import { checkInsertion, dimension, insertKnot, type Spline } from "../../src/kernel/index.js";
 import { A, B, O, O_VALUES, VALID_EXAMPLES, functionSpline } from "../../src/lecture/index.js";
 import { slides } from "../../src/slides/index.js";
-import { deckUrl, on, onScreen, SHOTS, url, useBrowser } from "./harness.js";
+import { deckUrl, inChromium, on, onScreen, SHOTS, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 
@@ -117,7 +117,7 @@ describe("dragging", () => {
 });
 
 describe("on a phone", () => {
-  it("a sideways swipe turns the slide and never takes the browser back a page", async () => {
+  it.skipIf(!inChromium)("a sideways swipe turns the slide and never takes the browser back a page", async () => {
     const { page, errors } = await open(deckUrl("index.html#/5"), {
       viewport: { width: 390, height: 844 },
       hasTouch: true,

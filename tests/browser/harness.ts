@@ -1,6 +1,13 @@
 import { mkdirSync } from "node:fs";
 import { resolve } from "node:path";
-import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from "playwright-core";
+import {
+  chromium,
+  firefox,
+  type Browser,
+  type BrowserContext,
+  type BrowserContextOptions,
+  type Page,
+} from "playwright-core";
 import { afterAll, afterEach, beforeAll, inject } from "vitest";
 
 /** Where the tests save screenshots of what they saw (not committed: look at them). */
@@ -8,6 +15,12 @@ export const SHOTS = resolve(process.env.TEST_OUT ?? resolve(import.meta.dirname
 mkdirSync(SHOTS, { recursive: true });
 
 export const deckUrl = (path = ""): string => `${inject("deckOrigin")}${inject("subPath")}${path}`;
+
+/**
+ * Whether the tests run in Chromium (the default) or in the Firefox of FIREFOX_PATH. A test that asks
+ * Chromium itself, through its DevTools protocol, runs in Chromium only: it.skipIf(!inChromium).
+ */
+export const inChromium: boolean = inject("browserName") === "chromium";
 
 export interface Opened {
   page: Page;
@@ -27,7 +40,7 @@ export function useBrowser(): {
 } {
   const contexts = new Set<BrowserContext>();
   beforeAll(async () => {
-    browser = await chromium.connect(inject("wsEndpoint"));
+    browser = await (inject("browserName") === "firefox" ? firefox : chromium).connect(inject("wsEndpoint"));
   });
   afterEach(async () => {
     const closing = [...contexts];
@@ -48,6 +61,7 @@ export function useBrowser(): {
       contexts.add(context);
       context.on("close", () => contexts.delete(context));
       const page = await context.newPage();
+      if (!inChromium) followLinksInPlace(page);
       const errors: string[] = [];
       page.on("console", (m) => {
         if (m.type() === "error") errors.push(m.text());
@@ -234,4 +248,21 @@ export async function showStep(page: Page, slide: number, step: number): Promise
   // And until that is painted: a figure shown for the first time learns its size (its --u, from a
   // ResizeObserver) in the frame that paints it, not before.
   await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
+
+/**
+ * In Firefox, Playwright's page.goto to an address that differs from the page's only after its "#"
+ * never returns (it waits for a load that a jump within the page does not make). A link followed
+ * on the same page is such a jump: there it is followed as the address bar would, and the test
+ * waits for what it expects to see, as it does in Chromium.
+ */
+function followLinksInPlace(page: Page): void {
+  const goto = page.goto.bind(page);
+  page.goto = async (target, options) => {
+    const here = new URL(page.url());
+    const there = new URL(target, here);
+    if (here.href.split("#")[0] !== there.href.split("#")[0] || there.hash === "") return goto(target, options);
+    await page.evaluate((href) => (location.href = href), there.href);
+    return null;
+  };
 }

@@ -8,13 +8,15 @@ import { createServer, type Server } from "node:http";
 import { readFile, rm, stat } from "node:fs/promises";
 import { extname, join, normalize, resolve } from "node:path";
 import { build } from "vite";
-import { chromium, type BrowserServer, type LaunchOptions } from "playwright-core";
+import { chromium, firefox, type BrowserServer, type LaunchOptions } from "playwright-core";
 import type { TestProject } from "vitest/node";
-import { browserCandidates, describeCandidate, noBrowserMessage, type Candidate } from "./browsers.js";
+import { browserCandidates, describeCandidate, firefoxPath, noBrowserMessage, type Candidate } from "./browsers.js";
 
 declare module "vitest" {
   export interface ProvidedContext {
     wsEndpoint: string;
+    /** "chromium", or "firefox" when FIREFOX_PATH asked for Firefox (see firefoxPath). */
+    browserName: "chromium" | "firefox";
     deckOrigin: string;
     hostOrigin: string;
     subPath: string;
@@ -171,10 +173,24 @@ export default async function setup(project: TestProject): Promise<() => Promise
   ]);
   const host = await serve(dist, "/");
   let browser: BrowserServer | undefined;
+  const ff = firefoxPath(process.env);
   try {
-    const started = await launchChromium((options) => chromium.launchServer(options));
+    const started =
+      ff === null
+        ? await launchChromium((options) => chromium.launchServer(options))
+        : {
+            browser: await firefox.launchServer({
+              channel: "moz-firefox",
+              executablePath: ff,
+              headless: true,
+              // Playwright cannot ask Firefox for less motion page by page (BiDi has no such call yet):
+              // the whole browser wishes it, as a test's page does in Chromium unless it asks for motion.
+              firefoxUserPrefs: { "ui.prefersReducedMotion": 1 },
+            }),
+            used: `the Firefox at FIREFOX_PATH (${ff}), through WebDriver BiDi`,
+          };
     browser = started.browser;
-    const probe = await chromium.connect(browser.wsEndpoint());
+    const probe = await (ff === null ? chromium : firefox).connect(browser.wsEndpoint());
     console.log(`Browser tests: ${started.used}, version ${probe.version()}.`);
     await probe.close();
   } catch (e) {
@@ -185,6 +201,7 @@ export default async function setup(project: TestProject): Promise<() => Promise
   }
   const server: BrowserServer = browser;
   project.provide("wsEndpoint", server.wsEndpoint());
+  project.provide("browserName", ff === null ? "chromium" : "firefox");
   project.provide("deckOrigin", deck.origin);
   project.provide("hostOrigin", host.origin);
   project.provide("subPath", SUB_PATH);

@@ -1,6 +1,6 @@
 import type { Page } from "playwright-core";
 import { describe, expect, it } from "vitest";
-import { on, url, useBrowser } from "./harness.js";
+import { inChromium, on, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true };
@@ -123,7 +123,7 @@ describe("Wrap-Up's links on a phone", () => {
 });
 
 describe("The body text's letters", () => {
-  it("draws the é of Bézier in the deck's own fonts, as the rest of the word", async () => {
+  it.skipIf(!inChromium)("draws the é of Bézier in the deck's own fonts, as the rest of the word", async () => {
     const { page } = await open(url("Greville Abscissa"));
     const found = (await fontsOf(page, "p")).filter((p) => p.text.includes("Bézier"));
     expect(found.length).toBeGreaterThan(0);
@@ -135,10 +135,13 @@ describe("The body text's letters", () => {
       expect(p.fonts, p.text).toContain("Deck Text");
     }
   });
-  it("draws the primes of f′ and f″ in the deck's own font, in figure labels and tables", async () => {
-    const { page } = await open(url("Piece-wise Polynomials: the picture", "/4"));
-    const primed = (await fontsOf(page, "text.axis-name, th")).filter((e) => /[′″]/.test(e.text));
-    expect(primed.map((e) => e.text)).toEqual(["f′", "f″", "f′", "f″"]);
-    for (const e of primed) expect(e.fonts, e.text).toContain("Deck Text");
-  });
+  it.skipIf(!inChromium)(
+    "draws the primes of f′ and f″ in the deck's own font, in figure labels and tables",
+    async () => {
+      const { page } = await open(url("Piece-wise Polynomials: the picture", "/4"));
+      const primed = (await fontsOf(page, "text.axis-name, th")).filter((e) => /[′″]/.test(e.text));
+      expect(primed.map((e) => e.text)).toEqual(["f′", "f″", "f′", "f″"]);
+      for (const e of primed) expect(e.fonts, e.text).toContain("Deck Text");
+    },
+  );
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { browserCandidates, describeCandidate, noBrowserMessage } from "../browser/browsers.js";
+import { browserCandidates, describeCandidate, firefoxPath, noBrowserMessage } from "../browser/browsers.js";
 
 const channels = [
   { kind: "channel", channel: "chrome" },
@@ -42,5 +42,14 @@ describe("the browser the tests use", () => {
     const asked = noBrowserMessage([{ candidate: { kind: "path", path: "/x/chrome" }, error: "spawn ENOENT" }]);
     expect(asked).toContain("CHROMIUM_PATH is set");
     expect(asked).toContain("/x/chrome");
+  });
+});
+
+describe("Firefox instead of Chromium", () => {
+  it("is asked for by FIREFOX_PATH alone, and a blank one asks for nothing", () => {
+    expect(firefoxPath({ FIREFOX_PATH: "/usr/bin/firefox" })).toBe("/usr/bin/firefox");
+    expect(firefoxPath({ FIREFOX_PATH: " /opt/firefox/firefox " })).toBe("/opt/firefox/firefox");
+    expect(firefoxPath({ FIREFOX_PATH: "  " })).toBeNull();
+    expect(firefoxPath({ CHROMIUM_PATH: "/usr/bin/chromium" })).toBeNull();
   });
 });
