@@ -31,16 +31,16 @@ export interface Opened {
 let browser: Browser;
 
 /**
- * Connects this test file to the shared Chromium. Each `open` makes a browser context of its own;
- * every context a test opened is closed after it, passed or failed (closing one in the test too is
- * harmless).
+ * Connects this test file to the shared browser (Chromium, or the Firefox of FIREFOX_PATH). Each
+ * `open` makes a browser context of its own; every context a test opened is closed after it, passed
+ * or failed (closing one in the test too is harmless).
  */
 export function useBrowser(): {
   open: (url: string, options?: BrowserContextOptions & { motion?: boolean; ready?: string }) => Promise<Opened>;
 } {
   const contexts = new Set<BrowserContext>();
   beforeAll(async () => {
-    browser = await (inject("browserName") === "firefox" ? firefox : chromium).connect(inject("wsEndpoint"));
+    browser = await (inChromium ? chromium : firefox).connect(inject("wsEndpoint"));
   });
   afterEach(async () => {
     const closing = [...contexts];

@@ -2,7 +2,8 @@
  * Global set-up of the browser tests: builds the deck twice (a static folder, and the single
  * HTML file), serves the folder under a sub-path from two origins (two ports, for the embedding
  * tests) and starts one headless Chromium that every test file connects to: CHROMIUM_PATH if set,
- * else the Chromium of @sparticuz/chromium (Linux x64), else an installed Chrome, Edge or Chromium.
+ * else the Chromium of @sparticuz/chromium (Linux x64), else an installed Chrome, Edge or Chromium;
+ * or, when FIREFOX_PATH is set, that Firefox instead (a check by hand: see the README).
  */
 import { createServer, type Server } from "node:http";
 import { readFile, rm, stat } from "node:fs/promises";
