@@ -7,8 +7,18 @@
  * no state the drag only passed through. While a write waits, the root element says so
  * (data-address="pending"; tests read the address after it). Addresses that the page did not
  * write itself (a link, Back, Forward, a typed hash) are handed to `onVisit`, each once.
+ *
+ * Browsers ration the address: Safari throws after 100 writes in 10 seconds, Chrome ignores what
+ * comes after 200, and a reader who holds → down steps some 30 times a second. So writes are made
+ * at most one per WRITE_GAP ms, each with the newest address; and one the browser refuses anyway
+ * (Safari's exception) is tried once more a second later, never thrown into the key that made it.
  */
 import { afterPaint } from "./idle.js";
+
+/** The least time between two writes: at most 84 in 10 s, under Safari's 100 and Chrome's 200. */
+export const WRITE_GAP = 120;
+/** How long a write the browser refused waits before it is tried again (once). */
+const RETRY_REFUSED = 1000;
 
 export interface LocationController {
   /** Asks for the address to become `hash`, as a new history entry or in place of this one. */
@@ -35,25 +45,55 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
     if (root.dataset.address === "pending") root.dataset.address = "written";
   };
 
-  const flush = () => {
+  /** When the last write was made, and how many writes in a row the browser refused. */
+  let lastWrite = -Infinity;
+  let refused = 0;
+
+  /** The pending write, now; unless `now` is false and the last one was under WRITE_GAP ago. */
+  const flush = (now = true) => {
+    if (pending !== null && !now) {
+      const wait = lastWrite + WRITE_GAP - performance.now();
+      if (wait > 0) return later(wait);
+    }
     settle();
     if (pending === null) return;
     const { hash, push } = pending;
     pending = null;
-    known = hash;
-    if (location.hash === hash) return;
+    if (location.hash === hash) {
+      known = hash;
+      return;
+    }
     const url = `${location.pathname}${location.search}${hash}`;
-    if (push) history.pushState(null, "", url);
-    else history.replaceState(null, "", url);
+    try {
+      if (push) history.pushState(null, "", url);
+      else history.replaceState(null, "", url);
+      known = hash;
+      lastWrite = performance.now();
+      refused = 0;
+    } catch {
+      // Refused (Safari over its ration, or a frame that may not write): once more, a second later.
+      if (refused++ === 0) {
+        pending = { hash, push };
+        later(RETRY_REFUSED);
+      }
+    }
+  };
+
+  /** The pending write in `ms` milliseconds (or with a newer address, if one comes first). */
+  const later = (ms: number) => {
+    scheduled = true;
+    root.dataset.address = "pending";
+    clearTimeout(timer);
+    timer = setTimeout(() => flush(false), ms);
   };
 
   /** After the frame that shows the move is painted (and soon, in a tab that does not paint). */
   const schedule = () => {
     scheduled = true;
     root.dataset.address = "pending";
-    afterPaint(flush);
+    afterPaint(() => flush(false));
     clearTimeout(timer);
-    timer = setTimeout(flush, 250);
+    timer = setTimeout(() => flush(false), 250);
   };
 
   const visit = () => {
@@ -67,7 +107,7 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
   // Back and Forward may bring both events, a typed hash only hashchange: each address is read once.
   window.addEventListener("popstate", visit);
   window.addEventListener("hashchange", visit);
-  window.addEventListener("pagehide", flush);
+  window.addEventListener("pagehide", () => flush());
   window.addEventListener("pointerdown", (e) => down.add(e.pointerId), { capture: true, passive: true });
   const up = (e: PointerEvent) => {
     down.delete(e.pointerId);
@@ -89,7 +129,7 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
   return {
     write(hash, mode) {
       // A new entry after a pending write: that one is made first, so the entry it was for keeps it.
-      if (mode === "push" && pending !== null) flush();
+      if (mode === "push" && pending !== null) flush(false);
       pending = { hash, push: mode === "push" || (pending?.push ?? false) };
       if (scheduled) return;
       if (!pending.push && down.size > 0) {
@@ -99,7 +139,7 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
       }
       schedule();
     },
-    flush,
+    flush: () => flush(),
     current: () => pending?.hash ?? location.hash,
   };
 }

@@ -165,6 +165,53 @@ describe("the deck in a real browser, served from a sub-path", () => {
     await page.context().close();
   });
 
+  it("keeps the address up with a held-down → at the rate browsers allow, and with one Safari refuses", async () => {
+    const { page, errors } = await open(deckUrl("index.html#/2"));
+    // Every write of the address, timed; and, once armed, the next one refused as Safari refuses
+    // more than 100 in 10 seconds (a SecurityError).
+    await page.addInitScript(() => {
+      const w = window as unknown as { writes: number[]; refuseNext: boolean };
+      w.writes = [];
+      w.refuseNext = false;
+      for (const name of ["pushState", "replaceState"] as const) {
+        const write = history[name].bind(history);
+        history[name] = (...args: Parameters<History["pushState"]>) => {
+          if (w.refuseNext) {
+            w.refuseNext = false;
+            throw new DOMException(
+              `Attempt to use history.${name}() more than 100 times per 10 seconds`,
+              "SecurityError",
+            );
+          }
+          w.writes.push(performance.now());
+          write(...args);
+        };
+      }
+    });
+    await page.reload();
+    await page.waitForSelector("[data-ready=true]", { state: "attached" });
+    // A key held down: 40 presses as fast as they come, across slides.
+    for (let i = 0; i < 40; i++) await page.keyboard.press("ArrowRight");
+    const there = await onScreen(page);
+    const address = new URL(await settledAddress(page)).hash;
+    expect(address).toBe(there.step === 0 ? `#/${there.slide}` : `#/${there.slide}/${there.step}`);
+    const writes = await page.evaluate(() => (window as unknown as { writes: number[] }).writes);
+    expect(writes.length).toBeGreaterThan(0);
+    expect(writes.length).toBeLessThan(40);
+    const gaps = writes.slice(1).map((t, i) => t - writes[i]!);
+    // At most one write per 120 ms (a timer may fire a few ms early by the page's clock).
+    expect(Math.min(...gaps)).toBeGreaterThanOrEqual(115);
+    // One write refused: no error, and the address is right a second later.
+    await page.evaluate(() => ((window as unknown as { refuseNext: boolean }).refuseNext = true));
+    await page.keyboard.press("ArrowRight");
+    const next = await onScreen(page);
+    await expect
+      .poll(() => new URL(page.url()).hash, { timeout: 5000 })
+      .toBe(next.step === 0 ? `#/${next.slide}` : `#/${next.slide}/${next.step}`);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it("says what is wrong with a malformed link and keeps the slide that was on screen", async () => {
     const { page } = await open(deckUrl("index.html#/2/1"));
     await page.evaluate(() => (location.hash = "#/99"));
