@@ -9,14 +9,17 @@
  * write itself (a link, Back, Forward, a typed hash) are handed to `onVisit`, each once.
  *
  * Browsers ration the address: Safari throws after 100 writes in 10 seconds, Chrome ignores what
- * comes after 200, and a reader who holds → down steps some 30 times a second. So writes are made
- * at most one per WRITE_GAP ms, each with the newest address; and one the browser refuses anyway
- * (Safari's exception) is tried once more a second later, never thrown into the key that made it.
+ * comes after 200, and a reader who holds → down steps some 30 times a second. So the deck keeps to
+ * a ration of its own: WRITE_BURST writes at once, then WRITE_RATE a second (a token bucket: at
+ * most 90 in any 10 s); a write beyond it waits, and is then made with the newest address. One the
+ * browser refuses anyway (Safari's exception) is tried once more a second later, never thrown into
+ * the key that made it.
  */
 import { afterPaint } from "./idle.js";
 
-/** The least time between two writes: at most 84 in 10 s, under Safari's 100 and Chrome's 200. */
-export const WRITE_GAP = 120;
+/** The writes the deck may make at once, and how many it may make a second beyond those. */
+export const WRITE_BURST = 40;
+export const WRITE_RATE = 5;
 /** How long a write the browser refused waits before it is tried again (once). */
 const RETRY_REFUSED = 1000;
 
@@ -45,16 +48,20 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
     if (root.dataset.address === "pending") root.dataset.address = "written";
   };
 
-  /** When the last write was made, and how many writes in a row the browser refused. */
-  let lastWrite = -Infinity;
+  /** The writes the ration allows now (one each), as of `filled`; and how many in a row were refused. */
+  let tokens = WRITE_BURST;
+  let filled = performance.now();
   let refused = 0;
+  const allowed = () => {
+    const now = performance.now();
+    tokens = Math.min(WRITE_BURST, tokens + ((now - filled) * WRITE_RATE) / 1000);
+    filled = now;
+    return tokens;
+  };
 
-  /** The pending write, now; unless `now` is false and the last one was under WRITE_GAP ago. */
+  /** The pending write, now; unless `now` is false and the ration has none left (then when it has). */
   const flush = (now = true) => {
-    if (pending !== null && !now) {
-      const wait = lastWrite + WRITE_GAP - performance.now();
-      if (wait > 0) return later(wait);
-    }
+    if (pending !== null && !now && allowed() < 1) return later(((1 - tokens) * 1000) / WRITE_RATE);
     settle();
     if (pending === null) return;
     const { hash, push } = pending;
@@ -68,7 +75,8 @@ export function locationController(onVisit: (hash: string) => void): LocationCon
       if (push) history.pushState(null, "", url);
       else history.replaceState(null, "", url);
       known = hash;
-      lastWrite = performance.now();
+      allowed();
+      tokens -= 1;
       refused = 0;
     } catch {
       // Refused (Safari over its ration, or a frame that may not write): once more, a second later.

@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import { describe, expect, it } from "vitest";
-import { deckShape, deckUrl, showStep, useBrowser } from "./harness.js";
+import { deckShape, deckUrl, settledAddress, showStep, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 const axeSource = readFileSync(createRequire(import.meta.url).resolve("axe-core/axe.min.js"), "utf8");
@@ -141,7 +141,8 @@ describe("accessibility", () => {
             control.evaluate((e) => ({
               name: `${e.getAttribute("aria-label")} ${e.getAttribute("aria-valuetext") ?? ""}`,
               box: JSON.stringify(e.getBoundingClientRect()),
-              at: location.hash.replace(/\?.*/, ""),
+              // Where the deck is (the address follows it a little later).
+              at: ["data-slide", "data-step"].map((a) => document.querySelector(".deck")?.getAttribute(a)).join("/"),
             }));
           const before = await read();
           await page.keyboard.press(key);
@@ -149,6 +150,8 @@ describe("accessibility", () => {
           const after = await read();
           // A key a point cannot use turns the page: that is not a move.
           if (after.at !== before.at) {
+            // Back, once the address has caught up (a link to where it already is goes nowhere).
+            await settledAddress(page);
             await showStep(page, i + 1, slide.steps);
             continue;
           }

@@ -190,17 +190,18 @@ describe("the deck in a real browser, served from a sub-path", () => {
     });
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
-    // A key held down: 40 presses as fast as they come, across slides.
-    for (let i = 0; i < 40; i++) await page.keyboard.press("ArrowRight");
+    // A key held down: 120 presses as fast as they come, through a third of the deck.
+    const started = await page.evaluate(() => performance.now());
+    for (let i = 0; i < 120; i++) await page.keyboard.press("ArrowRight");
     const there = await onScreen(page);
     const address = new URL(await settledAddress(page)).hash;
     expect(address).toBe(there.step === 0 ? `#/${there.slide}` : `#/${there.slide}/${there.step}`);
     const writes = await page.evaluate(() => (window as unknown as { writes: number[] }).writes);
-    expect(writes.length).toBeGreaterThan(0);
-    expect(writes.length).toBeLessThan(40);
-    const gaps = writes.slice(1).map((t, i) => t - writes[i]!);
-    // At most one write per 120 ms (a timer may fire a few ms early by the page's clock).
-    expect(Math.min(...gaps)).toBeGreaterThanOrEqual(115);
+    const took = (writes.at(-1)! - started) / 1000;
+    // Under 10 seconds, the first 40 at once, then 5 a second: under Safari's 100 in 10 s.
+    expect(took).toBeLessThan(10);
+    expect(writes.length).toBeGreaterThan(40);
+    expect(writes.length).toBeLessThanOrEqual(40 + Math.ceil(5 * took) + 1);
     // One write refused: no error, and the address is right a second later.
     await page.evaluate(() => ((window as unknown as { refuseNext: boolean }).refuseNext = true));
     await page.keyboard.press("ArrowRight");

@@ -11,7 +11,7 @@ import {
   type Spline,
 } from "../../src/kernel/index.js";
 import { END_DEGREE as D, END_POINTS, endKnots } from "../../src/lecture/index.js";
-import { drag, on, SLIDE, url, useBrowser } from "./harness.js";
+import { drag, on, settledAddress, SLIDE, url, useBrowser } from "./harness.js";
 
 const { open } = useBrowser();
 
@@ -206,7 +206,7 @@ describe("End Conditions: Floating", () => {
     await expect.poll(() => caption(page)).toMatch(/^b = \[-1\/2,0,0,1,2,3,4,5,6\]/);
     expect(await on(page, ".knot-stacks text.knot-value").allTextContents()).not.toContain("-1/2");
     // The link opens it as it was left.
-    const fresh = await open(page.url());
+    const fresh = await open(await settledAddress(page));
     expect(await fresh.page.locator("section.slide:not([hidden]) .t-slider output").innerText()).toBe("5/2");
     expect(errors).toEqual([]);
   });
