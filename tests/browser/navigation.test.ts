@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import { WRITE_BURST, WRITE_RATE } from "../../src/deck/history.js";
 import { deckShape, deckUrl, onScreen, settledAddress, SHOTS, SLIDE, useBrowser, visibleMarkup } from "./harness.js";
 
 const KV = SLIDE["Knot Vector"];
@@ -22,13 +23,17 @@ describe("the deck in a real browser, served from a sub-path", () => {
       for (let step = 0; step <= slide.steps; step++) {
         const now = await onScreen(page);
         expect(now).toEqual({ title: slide.title, slide: i + 1, step });
-        await expect.poll(() => page.url()).toMatch(new RegExp(`#/${i + 1}${step > 0 ? `/${step}` : ""}$`));
+        // The address follows: checked as each slide opens (every step would ask for more writes
+        // than the deck makes in a few seconds, at a rate Safari allows, and wait for them).
+        if (step === 0) await expect.poll(() => page.url()).toMatch(new RegExp(`#/${i + 1}$`));
         seen.push(`${now.slide}/${now.step}`);
         await page.keyboard.press(step % 2 === 0 ? "ArrowRight" : "Space");
       }
     }
     // Past the end nothing changes; going back with Left walks the same way in reverse.
-    expect(await onScreen(page)).toMatchObject({ slide: shape.length, step: shape[shape.length - 1]!.steps });
+    const end = { slide: shape.length, step: shape[shape.length - 1]!.steps };
+    expect(await onScreen(page)).toMatchObject(end);
+    await expect.poll(() => page.url()).toMatch(new RegExp(`#/${end.slide}${end.step > 0 ? `/${end.step}` : ""}$`));
     for (let k = seen.length - 1; k > 0; k--) {
       await page.keyboard.press(k % 2 === 0 ? "ArrowLeft" : "PageUp");
       const now = await onScreen(page);
@@ -198,10 +203,11 @@ describe("the deck in a real browser, served from a sub-path", () => {
     expect(address).toBe(there.step === 0 ? `#/${there.slide}` : `#/${there.slide}/${there.step}`);
     const writes = await page.evaluate(() => (window as unknown as { writes: number[] }).writes);
     const took = (writes.at(-1)! - started) / 1000;
-    // Under 10 seconds, the first 40 at once, then 5 a second: under Safari's 100 in 10 s.
+    // Under 10 seconds: the first 40 at once, then 5 a second, under Safari's 100 in 10 s.
     expect(took).toBeLessThan(10);
-    expect(writes.length).toBeGreaterThan(40);
-    expect(writes.length).toBeLessThanOrEqual(40 + Math.ceil(5 * took) + 1);
+    expect(WRITE_BURST + 10 * WRITE_RATE).toBeLessThan(100);
+    expect(writes.length).toBeGreaterThan(WRITE_BURST);
+    expect(writes.length).toBeLessThanOrEqual(WRITE_BURST + Math.ceil(WRITE_RATE * took) + 1);
     // One write refused: no error, and the address is right a second later.
     await page.evaluate(() => ((window as unknown as { refuseNext: boolean }).refuseNext = true));
     await page.keyboard.press("ArrowRight");
