@@ -5,29 +5,21 @@
  * single-file deck into OUT_DIR and prints, per theme and step, the lowest contrast
  * of a mark and of a text with what has it (--all: every step of every slide).
  */
-import { resolve } from "node:path";
-import { build } from "vite";
 import { chromium } from "playwright-core";
 import { launchChromium } from "../browser/setup.js";
 import { DECOR, contrastProbe, type Seen } from "../browser/contrast.js";
+import { buildSingleFile } from "./singleFile.js";
 
 const [out, ...rest] = process.argv.slice(2);
 if (out === undefined) throw new Error("usage: contrast.ts OUT_DIR SLIDE/STEP ... [--themes=light,dark] [--all]");
 const themes = (rest.find((a) => a.startsWith("--themes="))?.slice(9) ?? "light,dark,contrast").split(",");
-const root = resolve(import.meta.dirname, "../..");
-await build({
-  root,
-  logLevel: "warn",
-  configFile: resolve(root, "vite.config.ts"),
-  mode: "single",
-  build: { outDir: resolve(out, "single"), emptyOutDir: true },
-});
+const single = await buildSingleFile(out);
 const { browser } = await launchChromium((o) => chromium.launch(o));
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 764 }, reducedMotion: "reduce" });
   // tsx keeps function names with a helper the page does not have.
   await page.addInitScript({ content: "globalThis.__name = (f) => f;" });
-  const file = `file://${resolve(out, "single/index.html")}`;
+  const file = `file://${single}`;
   let targets = rest.filter((a) => !a.startsWith("--"));
   if (rest.includes("--all")) {
     await page.goto(`${file}#/1`);

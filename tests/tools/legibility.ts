@@ -8,11 +8,11 @@
 import { writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
-import { build } from "vite";
 import { chromium } from "playwright-core";
 import { showStep } from "../browser/harness.js";
 import { launchChromium } from "../browser/setup.js";
 import { measure, type Report, type Role } from "../browser/legibility.js";
+import { buildSingleFile } from "./singleFile.js";
 
 const args = process.argv.slice(2);
 const flag = (name: string): string | undefined => {
@@ -32,15 +32,7 @@ const SIZES = [
   { name: "390x844", viewport: { width: 390, height: 844 }, hasTouch: true },
 ] as const;
 
-const root = resolve(import.meta.dirname, "../..");
-await build({
-  root,
-  logLevel: "warn",
-  configFile: resolve(root, "vite.config.ts"),
-  mode: "single",
-  define: { "import.meta.env.VITE_TEX_STRICT": JSON.stringify("1") },
-  build: { outDir: resolve(out, "single"), emptyOutDir: true },
-});
+const single = await buildSingleFile(out);
 
 /** Goes to a slide and step by the address, and waits for the deck to be there and painted. */
 const goTo = showStep;
@@ -64,7 +56,7 @@ try {
     });
     const page = await context.newPage();
     page.on("pageerror", (e) => console.log(`page error: ${String(e)}`));
-    await page.goto(`file://${resolve(out, "single/index.html")}#/1`);
+    await page.goto(`file://${single}#/1`);
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     const shape = await page.evaluate(() =>
       [...document.querySelectorAll<HTMLButtonElement>(".contents-list > li > button")].map((b) =>

@@ -9,10 +9,10 @@
  * Prints console errors it saw.
  */
 import { resolve } from "node:path";
-import { build } from "vite";
 import { chromium } from "playwright-core";
 import { launchChromium } from "../browser/setup.js";
 import { formatStored, STORAGE_KEY } from "../../src/deck/view.js";
+import { buildSingleFile } from "./singleFile.js";
 
 const [out, ...rest] = process.argv.slice(2);
 if (out === undefined) throw new Error("usage: shoot.ts OUT_DIR SLIDE/STEP ... [--phone]");
@@ -23,15 +23,7 @@ const zoom = rest.find((a) => a.startsWith("--zoom="))?.slice("--zoom=".length) 
 const answer = rest.find((a) => a.startsWith("--answer="))?.slice("--answer=".length) ?? null;
 const help = rest.includes("--help");
 const targets = rest.filter((a) => !a.startsWith("--"));
-const root = resolve(import.meta.dirname, "../..");
-await build({
-  root,
-  logLevel: "warn",
-  configFile: resolve(root, "vite.config.ts"),
-  mode: "single",
-  define: { "import.meta.env.VITE_TEX_STRICT": JSON.stringify("1") },
-  build: { outDir: resolve(out, "single"), emptyOutDir: true },
-});
+const single = await buildSingleFile(out);
 const { browser } = await launchChromium((o) => chromium.launch(o));
 try {
   const context = await browser.newContext({
@@ -49,7 +41,7 @@ try {
   page.on("pageerror", (e) => console.log(`page error: ${String(e)}`));
   for (const t of targets) {
     const query = theme === null ? "" : `?theme=${theme}`;
-    await page.goto(`file://${resolve(out, "single/index.html")}${query}#/${t}`);
+    await page.goto(`file://${single}${query}#/${t}`);
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
     await page.waitForFunction(() => document.documentElement.dataset.animating !== "true");
     if (answer !== null) {

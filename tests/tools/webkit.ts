@@ -11,19 +11,12 @@
 import { spawn } from "node:child_process";
 import { mkdirSync, readdirSync, writeFileSync } from "node:fs";
 import { resolve } from "node:path";
-import { build } from "vite";
+import { buildSingleFile } from "./singleFile.js";
 
 const [out, ...rest] = process.argv.slice(2);
 if (out === undefined) throw new Error("usage: webkit.ts OUT_DIR [--phone]");
 const phone = rest.includes("--phone");
-const root = resolve(import.meta.dirname, "../..");
-await build({
-  root,
-  logLevel: "warn",
-  configFile: resolve(root, "vite.config.ts"),
-  mode: "single",
-  build: { outDir: resolve(out, "single"), emptyOutDir: true },
-});
+const single = await buildSingleFile(out);
 mkdirSync(out, { recursive: true });
 
 const lib = "/usr/lib/x86_64-linux-gnu";
@@ -99,7 +92,7 @@ const POINT = `(() => {
 const problems: string[] = [];
 try {
   await call("POST", s("/window/rect"), phone ? { width: 390, height: 844 } : { width: 1280, height: 720 });
-  await call("POST", s("/url"), { url: `file://${resolve(out, "single/index.html")}#/1/0` });
+  await call("POST", s("/url"), { url: `file://${single}#/1/0` });
   // Script errors from now on, kept in the page.
   await run(`window.__errors = [];
     addEventListener("error", (e) => __errors.push(e.message + " (" + e.filename + ":" + e.lineno + ")"));
