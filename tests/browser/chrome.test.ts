@@ -117,7 +117,7 @@ describe("dragging", () => {
 });
 
 describe("on a phone", () => {
-  it.skipIf(!inChromium)("a sideways swipe turns the slide and never takes the browser back a page", async () => {
+  it.skipIf(!inChromium())("a sideways swipe turns the slide and never takes the browser back a page", async () => {
     const { page, errors } = await open(deckUrl("index.html#/5"), {
       viewport: { width: 390, height: 844 },
       hasTouch: true,

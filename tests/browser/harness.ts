@@ -18,9 +18,10 @@ export const deckUrl = (path = ""): string => `${inject("deckOrigin")}${inject("
 
 /**
  * Whether the tests run in Chromium (the default) or in the Firefox of FIREFOX_PATH. A test that asks
- * Chromium itself, through its DevTools protocol, runs in Chromium only: it.skipIf(!inChromium).
+ * Chromium itself, through its DevTools protocol, runs in Chromium only: it.skipIf(!inChromium()).
+ * Asked when called, not on import: the tools in tests/tools import this file outside Vitest.
  */
-export const inChromium: boolean = inject("browserName") === "chromium";
+export const inChromium = (): boolean => inject("browserName") === "chromium";
 
 export interface Opened {
   page: Page;
@@ -40,7 +41,7 @@ export function useBrowser(): {
 } {
   const contexts = new Set<BrowserContext>();
   beforeAll(async () => {
-    browser = await (inChromium ? chromium : firefox).connect(inject("wsEndpoint"));
+    browser = await (inChromium() ? chromium : firefox).connect(inject("wsEndpoint"));
   });
   afterEach(async () => {
     const closing = [...contexts];
@@ -61,7 +62,7 @@ export function useBrowser(): {
       contexts.add(context);
       context.on("close", () => contexts.delete(context));
       const page = await context.newPage();
-      if (!inChromium) followLinksInPlace(page);
+      if (!inChromium()) followLinksInPlace(page);
       const errors: string[] = [];
       page.on("console", (m) => {
         if (m.type() === "error") errors.push(m.text());

@@ -123,7 +123,7 @@ describe("Wrap-Up's links on a phone", () => {
 });
 
 describe("The body text's letters", () => {
-  it.skipIf(!inChromium)("draws the é of Bézier in the deck's own fonts, as the rest of the word", async () => {
+  it.skipIf(!inChromium())("draws the é of Bézier in the deck's own fonts, as the rest of the word", async () => {
     const { page } = await open(url("Greville Abscissa"));
     const found = (await fontsOf(page, "p")).filter((p) => p.text.includes("Bézier"));
     expect(found.length).toBeGreaterThan(0);
@@ -135,7 +135,7 @@ describe("The body text's letters", () => {
       expect(p.fonts, p.text).toContain("Deck Text");
     }
   });
-  it.skipIf(!inChromium)(
+  it.skipIf(!inChromium())(
     "draws the primes of f′ and f″ in the deck's own font, in figure labels and tables",
     async () => {
       const { page } = await open(url("Piece-wise Polynomials: the picture", "/4"));
