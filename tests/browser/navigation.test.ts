@@ -195,9 +195,13 @@ describe("the deck in a real browser, served from a sub-path", () => {
     });
     await page.reload();
     await page.waitForSelector("[data-ready=true]", { state: "attached" });
-    // A key held down: 120 presses as fast as they come, through a third of the deck.
+    // A key held down: 120 presses, each after the frame that showed the last (and so each one a
+    // write of its own, were there no ration), through a third of the deck.
     const started = await page.evaluate(() => performance.now());
-    for (let i = 0; i < 120; i++) await page.keyboard.press("ArrowRight");
+    for (let i = 0; i < 120; i++) {
+      await page.keyboard.press("ArrowRight");
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0))));
+    }
     const there = await onScreen(page);
     const address = new URL(await settledAddress(page)).hash;
     expect(address).toBe(there.step === 0 ? `#/${there.slide}` : `#/${there.slide}/${there.step}`);
